@@ -6,6 +6,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bhydro/types.h"
 #include "bhydro/waves.h"
@@ -29,6 +30,10 @@ class ForceModel {
   virtual Wrench compute(const ForceContext& context) = 0;
   // Called after the substep with the state at its end (for models with memory).
   virtual void endStep(const ForceContext& /*context_at_end*/) {}
+  // Extra output channels of the model beyond its wrench (CSV columns NAME.<channel>, e.g. a
+  // compartment's "hold.volume"); names fixed once the model is built, values after each substep.
+  virtual std::vector<std::string> channelNames() const { return {}; }
+  virtual void channelValues(std::vector<double>& /*out: appended, in channelNames() order*/) const {}
 };
 
 }  // namespace bhydro

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
 #include "bhydro/quadratic_velocity_model.h"
@@ -92,6 +93,9 @@ struct BodySceneDef {
   // "database": "auto" they are computed (and cached) instead. Never read from JSON.
   std::shared_ptr<const PanelVelocityTable> panel_velocities;
   std::vector<SpringDef> springs;
+  // Compartments, openings, edges and damage (scene keys "compartments", "openings", "edges",
+  // "damage"; docs/scene-format.md): meshes built at parse time, mesh coordinates.
+  FloodingDef flooding;
   std::array<float, 3> color{0.85f, 0.35f, 0.1f};
   // Degrees of freedom left free (world axes: surge x, sway y, heave z, roll, pitch, yaw about
   // them); the others are locked through Bullet's linear and angular factors, e.g. the seed
