@@ -62,5 +62,71 @@ TEST(HydroDatabaseTest, ValidateNamesTheBadField) {
   EXPECT_THROW(db.validate(), Error);
 }
 
+MultiBodyDatabase twoBodies() {
+  MultiBodyDatabase db;
+  db.source = "two";
+  db.omega = {0.5, 1.0};
+  db.heading = {0.0, 1.0};
+  for (int b = 0; b < 2; ++b) {
+    MultiBodyDatabase::Body body;
+    body.name = b ? "spar" : "float";
+    body.reference_point = Vec3(0, 0, -0.5 * b);
+    body.hydrostatic_stiffness(2, 2) = 1000.0 * (b + 1);
+    db.bodies.push_back(body);
+  }
+  for (int w = 0; w < 2; ++w) {
+    Eigen::MatrixXd a = Eigen::MatrixXd::Random(12, 12);
+    db.added_mass.push_back(a * a.transpose());
+    db.damping.push_back(Eigen::MatrixXd::Identity(12, 12) * (w + 1));
+  }
+  for (int h = 0; h < 2; ++h) db.excitation.push_back({Eigen::VectorXcd::Random(12), Eigen::VectorXcd::Random(12)});
+  return db;
+}
+
+TEST(MultiBodyDatabaseTest, BodyTakesItsOwnDiagonalBlocks) {
+  const MultiBodyDatabase db = twoBodies();
+  EXPECT_NO_THROW(db.validate());
+  const HydroDatabase spar = db.body(1);
+  EXPECT_NO_THROW(spar.validate());
+  EXPECT_EQ(spar.added_mass[1], Mat6(db.added_mass[1].block<6, 6>(6, 6)));
+  EXPECT_EQ(spar.excitation[1][0], CVec6(db.excitation[1][0].segment<6>(6)));
+  EXPECT_EQ(spar.reference_point, Vec3(0, 0, -0.5));
+  EXPECT_EQ(spar.hydrostatic_stiffness(2, 2), 2000.0);
+  EXPECT_NE(spar.source.find("spar"), std::string::npos);
+}
+
+TEST(MultiBodyDatabaseTest, FromSingleRoundTrips) {
+  const HydroDatabase one = small();
+  const MultiBodyDatabase m = MultiBodyDatabase::fromSingle(one);
+  EXPECT_EQ(m.bodyCount(), 1u);
+  EXPECT_NO_THROW(m.validate());
+  const HydroDatabase back = selectBody(m);
+  EXPECT_EQ(back.added_mass[1], one.added_mass[1]);
+  EXPECT_EQ(back.excitation[0][1], one.excitation[0][1]);
+  EXPECT_EQ(back.reference_point, one.reference_point);
+}
+
+TEST(MultiBodyDatabaseTest, OneBodyOfSeveralMustBeNamed) {
+  const MultiBodyDatabase db = twoBodies();
+  try {
+    selectBody(db);
+    FAIL();
+  } catch (const Error& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("2 bodies"), std::string::npos) << m;
+    EXPECT_NE(m.find("'spar'"), std::string::npos) << m;
+  }
+  EXPECT_EQ(selectBody(db, 2).hydrostatic_stiffness(2, 2), 2000.0);
+  EXPECT_THROW(selectBody(db, 3), Error);
+  MultiBodyDatabase bad = db;
+  bad.added_mass[0] = Eigen::MatrixXd::Zero(6, 6);
+  try {
+    bad.validate();
+    FAIL();
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("expected 12 x 12"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace
 }  // namespace bhydro

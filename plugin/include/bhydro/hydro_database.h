@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
 #include "bhydro/types.h"
 
 namespace bhydro {
@@ -62,5 +64,68 @@ struct HydroDatabase {
 // forces (F, M) become (F, M + r x F). Hydrostatic stiffness is left as is (it depends on the
 // CG, not only on the reference point; recompute it with computeHydrostatics).
 void moveReferencePoint(HydroDatabase& db, const Vec3& new_point);
+
+// Frequency-domain coefficients of B interacting bodies (what every reader returns; a one-body
+// file gives B = 1). Same conventions as HydroDatabase. The generalised dof index of body b's
+// dof i (0..5: surge, sway, heave, roll, pitch, yaw) is 6 b + i; body b's forces and moments are
+// about its own reference point, its rotations about that point, in world axes.
+// added_mass[w](6a + i, 6b + j) is the force on body a in its dof i due to the acceleration of
+// body b in its dof j (so the diagonal 6 x 6 blocks are each body's own coefficients, and
+// A = A^T for a panel solution: A_ab = A_ba^T).
+struct MultiBodyDatabase {
+  struct Body {
+    std::string name;                                 // e.g. "float" (file's name, or "body1")
+    Vec3 reference_point = Vec3::Zero();              // m, world (mesh) coordinates, calm water z = 0
+    Vec3 cg = Vec3::Zero();                           // m, world coordinates (zero when unknown)
+    double volume = 0.0;                              // m^3 displaced (0 when unknown)
+    Vec3 center_of_buoyancy = Vec3::Zero();           // m, world coordinates
+    Mat6 hydrostatic_stiffness = Mat6::Zero();        // about reference_point, N/m, N, N m (zero when absent)
+    Mat6 mass_matrix = Mat6::Zero();                  // about reference_point, kg, kg m, kg m^2 (zero when absent)
+  };
+
+  std::string source;                 // file or solver description, for messages
+  double density = kDefaultDensity;   // kg/m^3
+  double gravity = kDefaultGravity;   // m/s^2
+  double depth = kInfiniteDepth;      // m
+  std::vector<Body> bodies;           // B >= 1
+
+  std::vector<double> omega;    // rad/s, strictly increasing
+  std::vector<double> heading;  // rad, strictly increasing
+
+  std::vector<Eigen::MatrixXd> added_mass;  // [omega] 6B x 6B
+  std::vector<Eigen::MatrixXd> damping;     // [omega] 6B x 6B
+  bool has_added_mass_inf = false;
+  Eigen::MatrixXd added_mass_inf;           // 6B x 6B when has_added_mass_inf
+  bool has_added_mass_zero = false;
+  Eigen::MatrixXd added_mass_zero;          // 6B x 6B when has_added_mass_zero
+
+  // [heading][omega], each 6B long, per unit wave amplitude (N/m, N m/m; RAOs m/m, rad/m).
+  std::vector<std::vector<Eigen::VectorXcd>> excitation;     // Froude-Krylov + diffraction
+  std::vector<std::vector<Eigen::VectorXcd>> froude_krylov;  // optional
+  std::vector<std::vector<Eigen::VectorXcd>> diffraction;    // optional
+  std::vector<std::vector<Eigen::VectorXcd>> rao;            // optional
+  std::vector<std::vector<Eigen::VectorXd>> drift_near_field;  // optional, N/m^2 per A^2
+  std::vector<std::vector<Eigen::VectorXd>> drift_far_field;   // optional
+
+  std::vector<std::string> warnings;  // what the reader dropped or assumed (e.g. NaN frequencies)
+
+  std::size_t bodyCount() const { return bodies.size(); }
+  std::size_t dofCount() const { return 6 * bodies.size(); }
+  std::size_t frequencyCount() const { return omega.size(); }
+  std::size_t headingCount() const { return heading.size(); }
+
+  // Body b (0-based) alone: its own diagonal blocks, the interaction with the other bodies
+  // dropped, as a single-body database (source "FILE (body b+1 'name')").
+  HydroDatabase body(std::size_t b) const;
+  // The one-body database as a B = 1 multi-body one (body name `name`).
+  static MultiBodyDatabase fromSingle(const HydroDatabase& db, const std::string& name = "body1");
+  // Throws bhydro::Error naming `source` and the field when sizes disagree or values are non-finite.
+  void validate() const;
+};
+
+// The body a caller that wants one body asked for: `body_one_based` (1..B) selects it; 0 means
+// "the file's only body" and throws bhydro::Error naming the file and its B bodies when B > 1
+// (never silently the first or the last).
+HydroDatabase selectBody(const MultiBodyDatabase& db, int body_one_based = 0);
 
 }  // namespace bhydro

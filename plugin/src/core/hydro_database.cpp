@@ -142,3 +142,175 @@ void moveReferencePoint(HydroDatabase& db, const Vec3& new_point) {
 }
 
 }  // namespace bhydro
+
+// ---- MultiBodyDatabase ----
+namespace bhydro {
+namespace {
+
+void failMulti(const MultiBodyDatabase& db, const std::string& what) {
+  throw Error("hydrodynamic database '" + db.source + "': " + what);
+}
+
+template <typename Vec>
+void checkMultiTable(const MultiBodyDatabase& db, const std::vector<std::vector<Vec>>& table, const char* name) {
+  if (table.empty()) return;
+  const auto n = static_cast<Eigen::Index>(db.dofCount());
+  if (table.size() != db.heading.size())
+    failMulti(db, std::string("field '") + name + "' has " + std::to_string(table.size()) + " headings, expected " +
+                      std::to_string(db.heading.size()));
+  for (std::size_t h = 0; h < table.size(); ++h) {
+    if (table[h].size() != db.omega.size())
+      failMulti(db, std::string("field '") + name + "' heading " + std::to_string(h) + " has " +
+                        std::to_string(table[h].size()) + " frequencies, expected " + std::to_string(db.omega.size()));
+    for (std::size_t w = 0; w < table[h].size(); ++w) {
+      if (table[h][w].size() != n)
+        failMulti(db, std::string("field '") + name + "' has " + std::to_string(table[h][w].size()) +
+                          " values at heading " + std::to_string(h) + ", frequency " + std::to_string(w) +
+                          ", expected 6 x " + std::to_string(db.bodyCount()) + " bodies");
+      for (Eigen::Index i = 0; i < n; ++i)
+        if (!std::isfinite(std::abs(table[h][w][i])))
+          failMulti(db, std::string("field '") + name + "' has a non-finite value at heading " + std::to_string(h) +
+                            ", frequency " + std::to_string(w) + " (omega = " + std::to_string(db.omega[w]) + ")");
+    }
+  }
+}
+
+template <typename Vec, typename Out>
+std::vector<std::vector<Out>> bodyTable(const std::vector<std::vector<Vec>>& table, std::size_t b) {
+  std::vector<std::vector<Out>> out(table.size());
+  for (std::size_t h = 0; h < table.size(); ++h)
+    for (const auto& v : table[h]) out[h].push_back(v.template segment<6>(6 * static_cast<Eigen::Index>(b)));
+  return out;
+}
+
+template <typename Out, typename In>
+std::vector<std::vector<Out>> wholeTable(const std::vector<std::vector<In>>& table) {
+  std::vector<std::vector<Out>> out(table.size());
+  for (std::size_t h = 0; h < table.size(); ++h)
+    for (const auto& v : table[h]) out[h].push_back(v);
+  return out;
+}
+
+}  // namespace
+
+void MultiBodyDatabase::validate() const {
+  if (bodies.empty()) failMulti(*this, "has no body");
+  if (!(density > 0) || !(gravity > 0) || !(depth > 0)) failMulti(*this, "density, gravity and depth must be positive");
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    if (!std::isfinite(omega[i]) || omega[i] < 0) failMulti(*this, "field 'omega' has a negative or non-finite value");
+    if (i > 0 && !(omega[i] > omega[i - 1])) failMulti(*this, "field 'omega' is not strictly increasing");
+  }
+  for (std::size_t i = 1; i < heading.size(); ++i)
+    if (!(heading[i] > heading[i - 1])) failMulti(*this, "field 'heading' is not strictly increasing");
+  const auto n = static_cast<Eigen::Index>(dofCount());
+  auto square = [&](const Eigen::MatrixXd& m, const std::string& what) {
+    if (m.rows() != n || m.cols() != n)
+      failMulti(*this, what + " is " + std::to_string(m.rows()) + " x " + std::to_string(m.cols()) + ", expected " +
+                           std::to_string(n) + " x " + std::to_string(n) + " (" + std::to_string(bodyCount()) +
+                           " bodies)");
+    if (!m.array().isFinite().all()) failMulti(*this, what + " has a non-finite value");
+  };
+  if (added_mass.size() != omega.size()) failMulti(*this, "field 'added_mass' does not have one matrix per frequency");
+  if (damping.size() != omega.size()) failMulti(*this, "field 'damping' does not have one matrix per frequency");
+  for (std::size_t w = 0; w < omega.size(); ++w) {
+    const std::string at = " at frequency " + std::to_string(w) + " (omega = " + std::to_string(omega[w]) + ")";
+    square(added_mass[w], "field 'added_mass'" + at);
+    square(damping[w], "field 'damping'" + at);
+  }
+  if (has_added_mass_inf) square(added_mass_inf, "field 'added_mass_inf'");
+  if (has_added_mass_zero) square(added_mass_zero, "field 'added_mass_zero'");
+  checkMultiTable(*this, excitation, "excitation");
+  checkMultiTable(*this, froude_krylov, "froude_krylov");
+  checkMultiTable(*this, diffraction, "diffraction");
+  checkMultiTable(*this, rao, "rao");
+  checkMultiTable(*this, drift_near_field, "drift_near_field");
+  checkMultiTable(*this, drift_far_field, "drift_far_field");
+  for (const auto& b : bodies)
+    if (!b.reference_point.allFinite() || !b.cg.allFinite() || !std::isfinite(b.volume) ||
+        !b.hydrostatic_stiffness.allFinite() || !b.mass_matrix.allFinite())
+      failMulti(*this, "body '" + b.name + "' has a non-finite reference point, CG, volume, stiffness or mass");
+}
+
+HydroDatabase MultiBodyDatabase::body(std::size_t b) const {
+  if (b >= bodies.size())
+    throw Error("hydrodynamic database '" + source + "': body " + std::to_string(b + 1) + " requested, the file has " +
+                std::to_string(bodies.size()));
+  const Body& body = bodies[b];
+  HydroDatabase db;
+  db.source = bodies.size() == 1 ? source : source + " (body " + std::to_string(b + 1) + " '" + body.name + "')";
+  db.density = density;
+  db.gravity = gravity;
+  db.depth = depth;
+  db.reference_point = body.reference_point;
+  db.omega = omega;
+  db.heading = heading;
+  const auto o = static_cast<Eigen::Index>(6 * b);
+  for (const auto& a : added_mass) db.added_mass.push_back(a.block<6, 6>(o, o));
+  for (const auto& d : damping) db.damping.push_back(d.block<6, 6>(o, o));
+  db.has_added_mass_inf = has_added_mass_inf;
+  if (has_added_mass_inf) db.added_mass_inf = added_mass_inf.block<6, 6>(o, o);
+  db.has_added_mass_zero = has_added_mass_zero;
+  if (has_added_mass_zero) db.added_mass_zero = added_mass_zero.block<6, 6>(o, o);
+  db.excitation = bodyTable<Eigen::VectorXcd, CVec6>(excitation, b);
+  db.froude_krylov = bodyTable<Eigen::VectorXcd, CVec6>(froude_krylov, b);
+  db.diffraction = bodyTable<Eigen::VectorXcd, CVec6>(diffraction, b);
+  db.rao = bodyTable<Eigen::VectorXcd, CVec6>(rao, b);
+  db.drift_near_field = bodyTable<Eigen::VectorXd, Vec6>(drift_near_field, b);
+  db.drift_far_field = bodyTable<Eigen::VectorXd, Vec6>(drift_far_field, b);
+  db.hydrostatic_stiffness = body.hydrostatic_stiffness;
+  db.volume = body.volume;
+  db.center_of_buoyancy = body.center_of_buoyancy;
+  db.mass_matrix = body.mass_matrix;
+  return db;
+}
+
+MultiBodyDatabase MultiBodyDatabase::fromSingle(const HydroDatabase& db, const std::string& name) {
+  MultiBodyDatabase m;
+  m.source = db.source;
+  m.density = db.density;
+  m.gravity = db.gravity;
+  m.depth = db.depth;
+  Body b;
+  b.name = name;
+  b.reference_point = db.reference_point;
+  b.cg = db.reference_point;
+  b.volume = db.volume;
+  b.center_of_buoyancy = db.center_of_buoyancy;
+  b.hydrostatic_stiffness = db.hydrostatic_stiffness;
+  b.mass_matrix = db.mass_matrix;
+  m.bodies.push_back(b);
+  m.omega = db.omega;
+  m.heading = db.heading;
+  for (const auto& a : db.added_mass) m.added_mass.emplace_back(a);
+  for (const auto& d : db.damping) m.damping.emplace_back(d);
+  m.has_added_mass_inf = db.has_added_mass_inf;
+  if (db.has_added_mass_inf) m.added_mass_inf = db.added_mass_inf;
+  m.has_added_mass_zero = db.has_added_mass_zero;
+  if (db.has_added_mass_zero) m.added_mass_zero = db.added_mass_zero;
+  m.excitation = wholeTable<Eigen::VectorXcd>(db.excitation);
+  m.froude_krylov = wholeTable<Eigen::VectorXcd>(db.froude_krylov);
+  m.diffraction = wholeTable<Eigen::VectorXcd>(db.diffraction);
+  m.rao = wholeTable<Eigen::VectorXcd>(db.rao);
+  m.drift_near_field = wholeTable<Eigen::VectorXd>(db.drift_near_field);
+  m.drift_far_field = wholeTable<Eigen::VectorXd>(db.drift_far_field);
+  return m;
+}
+
+HydroDatabase selectBody(const MultiBodyDatabase& db, int body_one_based) {
+  if (body_one_based == 0) {
+    if (db.bodyCount() != 1) {
+      std::string names;
+      for (std::size_t b = 0; b < db.bodyCount(); ++b)
+        names += (b ? ", " : "") + std::to_string(b + 1) + " '" + db.bodies[b].name + "'";
+      throw Error("hydrodynamic database '" + db.source + "' holds " + std::to_string(db.bodyCount()) +
+                  " bodies (" + names + "): say which with the database's 'body' (1-based)");
+    }
+    return db.body(0);
+  }
+  if (body_one_based < 1 || static_cast<std::size_t>(body_one_based) > db.bodyCount())
+    throw Error("hydrodynamic database '" + db.source + "': body " + std::to_string(body_one_based) +
+                " requested, the file has " + std::to_string(db.bodyCount()) + " (1-based)");
+  return db.body(static_cast<std::size_t>(body_one_based - 1));
+}
+
+}  // namespace bhydro

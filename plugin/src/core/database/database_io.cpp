@@ -62,3 +62,27 @@ HydroDatabase loadDatabase(const std::string& path) {
 }
 
 }  // namespace bhydro
+
+// Temporary: the single-body readers wrapped (replaced reader by reader on branch db-import).
+namespace bhydro {
+MultiBodyDatabase loadMultiBodyDatabase(const std::string& path, const DatabaseOverrides&) {
+  return MultiBodyDatabase::fromSingle(loadDatabase(path));
+}
+void saveMultiBodyDatabase(const MultiBodyDatabase& db, const std::string& path) {
+  saveDatabase(selectBody(db), path);
+}
+std::string multiBodyDatabaseToJsonString(const MultiBodyDatabase& db) { return databaseToJsonString(selectBody(db)); }
+MultiBodyDatabase multiBodyDatabaseFromJsonString(const std::string& text, const std::string& source) {
+  return MultiBodyDatabase::fromSingle(databaseFromJsonString(text, source));
+}
+MultiBodyDatabase readDatabaseJson(const std::string& path) { return MultiBodyDatabase::fromSingle(loadDatabaseJson(path)); }
+MultiBodyDatabase readBemio(const std::string& path) { return MultiBodyDatabase::fromSingle(loadDatabaseBemio(path)); }
+MultiBodyDatabase readWamit(const std::string& path, const DatabaseOverrides&) {
+  return MultiBodyDatabase::fromSingle(importWamit(path));
+}
+MultiBodyDatabase readNemoh(const std::string& path, const NemohOptions& o) {
+  return MultiBodyDatabase::fromSingle(importNemoh(path, o));
+}
+MultiBodyDatabase readCapytaine(const std::string& path) { return MultiBodyDatabase::fromSingle(importCapytaine(path)); }
+void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) { saveDatabaseBemio(selectBody(db), path); }
+}  // namespace bhydro
