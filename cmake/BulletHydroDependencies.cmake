@@ -28,3 +28,9 @@ if(NOT TARGET BulletHydroDeps::Bullet)
 endif()
 
 find_package(assimp REQUIRED)
+
+# netCDF-C (libnetcdf-dev) reads Capytaine's datasets, NetCDF3 classic and NetCDF4 alike.
+find_package(PkgConfig REQUIRED)
+if(NOT TARGET PkgConfig::NETCDF)
+  pkg_check_modules(NETCDF REQUIRED IMPORTED_TARGET GLOBAL netcdf)
+endif()

@@ -11,7 +11,7 @@ target_include_directories(bhydro_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(bhydro_core PUBLIC Eigen3::Eigen
-  PRIVATE nlohmann_json::nlohmann_json assimp::assimp ${HDF5_C_LIBRARIES} PkgConfig::FFTW3)
+  PRIVATE nlohmann_json::nlohmann_json assimp::assimp ${HDF5_C_LIBRARIES} PkgConfig::FFTW3 PkgConfig::NETCDF)
 target_include_directories(bhydro_core PRIVATE ${HDF5_C_INCLUDE_DIRS})
 if(OpenMP_CXX_FOUND)
   target_link_libraries(bhydro_core PUBLIC OpenMP::OpenMP_CXX)

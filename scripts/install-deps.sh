@@ -2,7 +2,7 @@
 # Installs the Debian packages bullet-hydro builds and runs with, if any is missing.
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev libgtest-dev
-          libbenchmark-dev libfftw3-dev nlohmann-json3-dev libcli11-dev libhdf5-dev libstb-dev ffmpeg
+          libbenchmark-dev libfftw3-dev nlohmann-json3-dev libcli11-dev libhdf5-dev libnetcdf-dev libstb-dev ffmpeg
           python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do

@@ -18,7 +18,11 @@ foreach(src ${BHYDRO_TEST_SOURCES})
   if(TARGET bhydro_demos AND name MATCHES "^demo")
     target_link_libraries(${name} PRIVATE bhydro_demos)
   endif()
-  if(name MATCHES "^database")
+  if(name MATCHES "^capytaine" OR name MATCHES "^db_cli")
+    # Capytaine's datasets are written here with netCDF-C, NetCDF3 classic and NetCDF4.
+    target_link_libraries(${name} PRIVATE PkgConfig::NETCDF)
+  endif()
+  if(name MATCHES "^database" OR name MATCHES "^bemio")
     # The database tests write foreign-layout HDF5 files (BEMIO, NetCDF4) with the C API.
     find_package(HDF5 REQUIRED COMPONENTS C)
     target_include_directories(${name} PRIVATE ${HDF5_C_INCLUDE_DIRS})

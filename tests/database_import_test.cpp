@@ -5,10 +5,8 @@
 //    (nondimensionalisation by rho, g, ULEN);
 //  * NEMOH: documentation "Input/Output" (gitlab.com/lheea/Nemoh doc/input-output.rst) and the
 //    v2 layout read by WEC-Sim's readNEMOH;
-//  * Capytaine: NetCDF4 from separate_complex_values(dataset).to_netcdf() (HDF5 with
-//    DIMENSION_LIST dimension scales).
+//  * Capytaine: see capytaine_import_test.cpp (NetCDF3 and NetCDF4 written with netCDF-C).
 #include <gtest/gtest.h>
-#include <hdf5.h>
 
 #include <cmath>
 #include <cstring>
@@ -23,14 +21,7 @@
 using namespace bhydro;
 
 namespace {
-std::string errorOf(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+using test::errorOf;
 }  // namespace
 
 TEST(WamitImport, DimensionalisesAndConjugates) {
@@ -134,7 +125,7 @@ TEST(WamitImport, ErrorsNameFileAndLine) {
   test::writeFile(dir + "/bad.1", "  10.0  3 3  1.0  0.2\n  5.0  3 x  1.0  0.2\n");
   std::string e = errorOf([&] { importWamit(dir + "/bad"); });
   EXPECT_NE(e.find("bad.1', line 2"), std::string::npos) << e;
-  test::writeFile(dir + "/bad2.1", "  10.0  3 9  1.0  0.2\n");
+  test::writeFile(dir + "/bad2.1", "  10.0  3 0  1.0  0.2\n");
   e = errorOf([&] { importWamit(dir + "/bad2"); });
   EXPECT_NE(e.find("mode index"), std::string::npos) << e;
   test::writeFile(dir + "/bad3.1", "  10.0  3 3  1.0  0.2\n");
@@ -251,121 +242,80 @@ TEST(NemohImport, ErrorsNameFileAndLine) {
   EXPECT_NE(errorOf([&] { importNemoh(dir + "/Mesh"); }).find("neither"), std::string::npos);
 }
 
-namespace {
-
-// Minimal NetCDF4-style writer: datasets plus DIMENSION_LIST references to dimension datasets.
-struct NcWriter {
-  hid_t file;
-  explicit NcWriter(const std::string& path) { file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT); }
-  ~NcWriter() { H5Fclose(file); }
-  void doubles(const std::string& name, std::vector<hsize_t> dims, const std::vector<double>& v,
-               const std::vector<std::string>& dim_names = {}) {
-    hid_t space = dims.empty() ? H5Screate(H5S_SCALAR) : H5Screate_simple(int(dims.size()), dims.data(), nullptr);
-    hid_t d = H5Dcreate2(file, name.c_str(), H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    H5Dwrite(d, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data());
-    if (!dim_names.empty()) attachDims(d, dim_names);
-    H5Dclose(d);
-    H5Sclose(space);
+// NEMOH with two bodies (NEMOH documentation, "Input/Output": one radiation zone per body and
+// dof, "Motion of body b in DoF j", rows w then (A, B) for every body's 6 force dofs; force files
+// with 6B (|F|, phase) pairs; Nemoh.cal with one "--- Body b ---" block each, its rotation point
+// in the type-2 dof lines; v3's per-body Mesh/KH_<b>.dat from 0).
+TEST(NemohImport, TwoBodiesWithInteraction) {
+  const std::string dir = test::scratchDir("nemoh_two_bodies");
+  std::ostringstream cal;
+  cal << "--- Environment ------------------------------------------------\n"
+         "1025.0    ! RHO   ! KG/M**3   ! Fluid specific volume\n"
+         "9.81      ! G     ! M/S**2    ! Gravity\n"
+         "100.      ! DEPTH ! M         ! Water depth\n"
+         "0.  0.    ! XEFF YEFF ! M     ! Wave measurement point\n"
+         "--- Description of floating bodies -----------------------------\n"
+         "2         ! Number of bodies\n";
+  for (int b = 1; b <= 2; ++b) {
+    const double zr = b == 1 ? -0.72 : -21.29;
+    cal << "--- Body " << b << " -----------------------------------------------------\n"
+        << (b == 1 ? "float.dat" : "spar.dat") << "   ! Name of mesh file\n"
+        << "100 90    ! Number of points and number of panels\n"
+        << "6         ! Number of degrees of freedom\n"
+        << "1 1. 0. 0. 0. 0. 0.     ! Surge\n1 0. 1. 0. 0. 0. 0.     ! Sway\n1 0. 0. 1. 0. 0. 0.     ! Heave\n"
+        << "2 1. 0. 0. 0. 0. " << zr << "   ! Roll about a point\n"
+        << "2 0. 1. 0. 0. 0. " << zr << "   ! Pitch about a point\n"
+        << "2 0. 0. 1. 0. 0. " << zr << "   ! Yaw about a point\n";
   }
-  void strings(const std::string& name, const std::vector<std::string>& v) {
-    hsize_t n = v.size();
-    hid_t space = H5Screate_simple(1, &n, nullptr);
-    hid_t t = H5Tcopy(H5T_C_S1);
-    H5Tset_size(t, H5T_VARIABLE);
-    hid_t d = H5Dcreate2(file, name.c_str(), t, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    std::vector<const char*> p;
-    for (const auto& s : v) p.push_back(s.c_str());
-    H5Dwrite(d, t, H5S_ALL, H5S_ALL, H5P_DEFAULT, p.data());
-    H5Dclose(d);
-    H5Tclose(t);
-    H5Sclose(space);
-  }
-  void attachDims(hid_t d, const std::vector<std::string>& names) {
-    std::vector<hobj_ref_t> refs(names.size());
-    std::vector<hvl_t> vl(names.size());
-    for (std::size_t k = 0; k < names.size(); ++k) {
-      H5Rcreate(&refs[k], file, names[k].c_str(), H5R_OBJECT, -1);
-      vl[k].len = 1;
-      vl[k].p = &refs[k];
+  test::writeFile(dir + "/Nemoh.cal", cal.str());
+  const double w[2] = {0.5, 1.0};
+  // A_ij = 1000 i + 10 j + w over the 12 generalised dofs (1-based i, j).
+  std::ostringstream rad;
+  rad << "VARIABLES=\"w (rad/s)\"\n";
+  for (int b = 1; b <= 2; ++b)
+    for (int j = 1; j <= 6; ++j) {
+      rad << "Zone t=\"Motion of body " << b << " in DoF " << j << "\",I=  2,F=POINT\n";
+      for (double x : w) {
+        rad << x;
+        for (int i = 1; i <= 12; ++i) rad << "  " << 1000 * i + 10 * (6 * (b - 1) + j) + x << "  " << 0.5 * i + x;
+        rad << "\n";
+      }
     }
-    hsize_t n = names.size();
-    hid_t space = H5Screate_simple(1, &n, nullptr);
-    hid_t vt = H5Tvlen_create(H5T_STD_REF_OBJ);
-    hid_t a = H5Acreate2(d, "DIMENSION_LIST", vt, space, H5P_DEFAULT, H5P_DEFAULT);
-    H5Awrite(a, vt, vl.data());
-    H5Aclose(a);
-    H5Tclose(vt);
-    H5Sclose(space);
+  test::writeFile(dir + "/Results/RadiationCoefficients.tec", rad.str());
+  std::ostringstream ex;
+  ex << "VARIABLES=\"w (rad/s)\"\n";
+  ex << "Zone t=\"Diffraction force - beta =    0.0000 deg\",I=  2,F=POINT\n";
+  for (double x : w) {
+    ex << x;
+    for (int i = 1; i <= 12; ++i) ex << "  " << 10 * i + x << "  " << 0.01 * i;
+    ex << "\n";
   }
-};
+  test::writeFile(dir + "/Results/ExcitationForce.tec", ex.str());
+  const std::string kh = " 0. 0. 0. 0. 0. 0.\n 0. 0. 0. 0. 0. 0.\n 0. 0. K 0. 0. 0.\n 0. 0. 0. 0. 0. 0.\n 0. 0. 0. 0. 0. 0.\n 0. 0. 0. 0. 0. 0.\n";
+  test::writeFile(dir + "/Mesh/KH_0.dat", std::string(kh).replace(kh.find('K'), 1, "3.0E+05"));
+  test::writeFile(dir + "/Mesh/KH_1.dat", std::string(kh).replace(kh.find('K'), 1, "4.0E+04"));
 
-}  // namespace
-
-TEST(CapytaineImport, ReadsNetcdfDataset) {
-  const std::string dir = test::scratchDir("capytaine_import");
-  const std::string path = dir + "/cyl.nc";
-  // omega = {inf, 0.5, 1.0} (unsorted, with the infinite-frequency limit); dofs listed in a
-  // shuffled order to check the name mapping.
-  const std::vector<double> omega = {INFINITY, 1.0, 0.5};
-  const std::vector<std::string> dofs = {"Heave", "Surge", "Sway", "Roll", "Pitch", "Yaw"};
-  const int dof_of[6] = {2, 0, 1, 3, 4, 5};
-  {
-    NcWriter w(path);
-    w.doubles("/omega", {3}, omega);
-    w.doubles("/wave_direction", {2}, {kPi / 2, 0.0});
-    w.strings("/radiating_dof", dofs);
-    w.strings("/influenced_dof", dofs);
-    w.strings("/complex", {"re", "im"});
-    w.doubles("/rho", {}, {1023.0});
-    w.doubles("/g", {}, {9.8});
-    w.doubles("/water_depth", {}, {INFINITY});
-    // added_mass[omega][radiating r][influenced c] = 100 * (dof(c)+1) + 10 * (dof(r)+1) + omega index
-    std::vector<double> a(3 * 36), b(3 * 36);
-    for (int k = 0; k < 3; ++k)
-      for (int r = 0; r < 6; ++r)
-        for (int c = 0; c < 6; ++c) {
-          a[(k * 6 + r) * 6 + c] = 100 * (dof_of[c] + 1) + 10 * (dof_of[r] + 1) + k;
-          b[(k * 6 + r) * 6 + c] = 0.5 * (100 * (dof_of[c] + 1) + 10 * (dof_of[r] + 1) + k);
-        }
-    w.doubles("/added_mass", {3, 6, 6}, a, {"/omega", "/radiating_dof", "/influenced_dof"});
-    w.doubles("/radiation_damping", {3, 6, 6}, b, {"/omega", "/radiating_dof", "/influenced_dof"});
-    // diffraction_force[omega][direction][influenced][complex] = (dof + 1) + i * (direction + 10 k)
-    std::vector<double> d(3 * 2 * 6 * 2), fk(3 * 2 * 6 * 2);
-    for (int k = 0; k < 3; ++k)
-      for (int h = 0; h < 2; ++h)
-        for (int c = 0; c < 6; ++c) {
-          const std::size_t i = ((k * 2 + h) * 6 + c) * 2;
-          d[i] = dof_of[c] + 1;
-          d[i + 1] = h + 10 * k;
-          fk[i] = 2 * (dof_of[c] + 1);
-          fk[i + 1] = -(h + 10 * k);
-        }
-    w.doubles("/diffraction_force", {3, 2, 6, 2}, d, {"/omega", "/wave_direction", "/influenced_dof", "/complex"});
-    w.doubles("/Froude_Krylov_force", {3, 2, 6, 2}, fk, {"/omega", "/wave_direction", "/influenced_dof", "/complex"});
-    std::vector<double> kh(36, 0.0);
-    kh[0 * 6 + 0] = 5e5;  // (Heave, Heave) in the shuffled order
-    w.doubles("/hydrostatic_stiffness", {6, 6}, kh, {"/influenced_dof", "/radiating_dof"});
-  }
-  const HydroDatabase db = loadDatabase(path);
-  EXPECT_EQ(db.density, 1023.0);
-  EXPECT_EQ(db.gravity, 9.8);
-  EXPECT_TRUE(std::isinf(db.depth));
-  ASSERT_EQ(db.omega.size(), 2u);
-  EXPECT_EQ(db.omega[0], 0.5);  // sorted; the infinite frequency becomes added_mass_inf
-  EXPECT_EQ(db.omega[1], 1.0);
-  // A_ij: force on i (influenced) due to j (radiating); omega 0.5 is file index 2.
-  EXPECT_EQ(db.added_mass[0](2, 4), 100 * 3 + 10 * 5 + 2);
-  EXPECT_EQ(db.added_mass[1](4, 2), 100 * 5 + 10 * 3 + 1);
-  EXPECT_EQ(db.damping[1](0, 1), 0.5 * (100 * 1 + 10 * 2 + 1));
-  EXPECT_TRUE(db.has_added_mass_inf);
-  EXPECT_EQ(db.added_mass_inf(1, 2), 100 * 2 + 10 * 3 + 0);
-  // Headings sorted: 0 then pi/2 (file index 1 then 0).
-  EXPECT_EQ(db.heading[0], 0.0);
-  EXPECT_EQ(db.diffraction[0][0][2], Complex(3, 1 + 20));  // omega 0.5 (k = 2), direction 0 (h = 1)
-  EXPECT_EQ(db.froude_krylov[1][1][0], Complex(2, -(0 + 10)));
-  EXPECT_EQ(db.excitation[0][0][2], Complex(3 + 6, 0));
-  EXPECT_EQ(db.hydrostatic_stiffness(2, 2), 5e5);
-  // Content decides for .h5 too: no /simulation_parameters, so NetCDF4 (Capytaine).
-  std::filesystem::copy_file(path, dir + "/cyl.h5");
-  EXPECT_EQ(loadDatabase(dir + "/cyl.h5").added_mass[0], db.added_mass[0]);
+  const MultiBodyDatabase db = loadMultiBodyDatabase(dir + "/Nemoh.cal");
+  ASSERT_EQ(db.bodyCount(), 2u);
+  EXPECT_EQ(db.depth, 100.0);
+  EXPECT_EQ(db.bodies[0].name, "float");
+  EXPECT_EQ(db.bodies[1].name, "spar");
+  EXPECT_EQ(db.bodies[1].reference_point, Vec3(0, 0, -21.29));
+  // Force on dof i (float heave, 3) due to the motion of dof j (spar heave, 9), and back.
+  EXPECT_DOUBLE_EQ(db.added_mass[1](2, 8), 1000 * 3 + 10 * 9 + 1.0);
+  EXPECT_DOUBLE_EQ(db.added_mass[0](8, 2), 1000 * 9 + 10 * 3 + 0.5);
+  EXPECT_DOUBLE_EQ(db.damping[0](11, 0), 0.5 * 12 + 0.5);
+  EXPECT_NEAR(std::abs(db.excitation[0][1][8]), 10 * 9 + 1.0, 1e-12);
+  EXPECT_NEAR(std::arg(db.excitation[0][1][8]), 0.09, 1e-12);
+  EXPECT_DOUBLE_EQ(db.bodies[0].hydrostatic_stiffness(2, 2), 3.0e5);
+  EXPECT_DOUBLE_EQ(db.bodies[1].hydrostatic_stiffness(2, 2), 4.0e4);
+  // Never silently body 1: the single-body reader names both.
+  const std::string e = errorOf([&] { importNemoh(dir); });
+  EXPECT_NE(e.find("2 bodies (1 'float', 2 'spar')"), std::string::npos) << e;
+  // A one-body row in a two-body file: the file and line are named.
+  test::writeFile(dir + "/Results/ExcitationForce.tec",
+                  "VARIABLES=\"w (rad/s)\"\nZone t=\"Diffraction force - beta = 0.0 deg\",I= 2,F=POINT\n"
+                  " 0.5 1 0 2 0 3 0 4 0 5 0 6 0\n");
+  const std::string e2 = errorOf([&] { readNemoh(dir); });
+  EXPECT_NE(e2.find("ExcitationForce.tec', line 3: expected w and 12 (|F|, phase) pairs, found 13"), std::string::npos) << e2;
 }

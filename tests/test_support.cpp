@@ -7,7 +7,18 @@
 #include <filesystem>
 #include <fstream>
 
+#include "bhydro/error.h"
+
 namespace bhydro::test {
+
+std::string errorOf(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "";
+}
 
 std::string sourcePath(const std::string& relative) { return std::string(BHYDRO_SOURCE_DIR) + "/" + relative; }
 

@@ -1,6 +1,7 @@
 // Shared helpers for the tests: paths to the source tree and the CLI, running a command.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace bhydro::test {
@@ -20,5 +21,8 @@ struct CommandResult {
 };
 // Runs `bhydro ARGS` through the shell, capturing its output.
 CommandResult runCli(const std::string& args);
+
+// The message of the bhydro::Error that f throws ("" when it throws none).
+std::string errorOf(const std::function<void()>& f);
 
 }  // namespace bhydro::test

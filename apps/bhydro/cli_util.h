@@ -4,7 +4,12 @@
 #include <string>
 #include <vector>
 
+#include "bhydro/mesh.h"
 #include "bhydro/types.h"
+
+namespace CLI {
+class App;
+}
 
 namespace bhydro::cli {
 
@@ -12,5 +17,17 @@ namespace bhydro::cli {
 Vec3 parseVec3(const std::string& text, const std::string& option);
 // "a,b,c" -> numbers.
 std::vector<double> parseList(const std::string& text, const std::string& option);
+
+// --translate X,Y,Z / --rotate R,P,Y (degrees) / --scale S: a mesh given in body coordinates (e.g.
+// about its CG, as WEC-Sim's STL files are) placed in the mesh frame: scale, rotate, translate.
+struct MeshTransformOptions {
+  std::string translate, rotate;
+  double scale = 1.0;
+  void addTo(CLI::App& app);
+  void apply(TriangleMesh& mesh) const;
+};
+// Warns on stderr when the calm waterplane z = 0 does not cut the hull as expected: entirely
+// submerged or entirely above the water, or (mass > 0) a displacement far from the mass.
+void warnAboutWaterplane(const TriangleMesh& mesh, double mass, double density, const std::string& what);
 
 }  // namespace bhydro::cli

@@ -25,6 +25,7 @@ struct Options {
   std::string omega;
   std::string heading = "0";
   double mass = 0.0;
+  MeshTransformOptions transform;
   std::string gyration;
   std::string lid = "auto";
   std::string symmetry = "auto";
@@ -117,8 +118,10 @@ int run(const Options& o) {
   MeshValidationOptions v;
   v.require_closed = true;  // the hydrostatics and the waterline need a closed hull
   MeshReport report;
-  const TriangleMesh hull = loadMesh(o.mesh, &report, v);
+  TriangleMesh hull = loadMesh(o.mesh, &report, v);
   for (const auto& w : report.warnings) std::cerr << "bhydro: warning: " << w << "\n";
+  o.transform.apply(hull);
+  warnAboutWaterplane(hull, o.mass, o.density, "mesh '" + o.mesh + "'");
   if (std::abs(solidAngle(hull, b.reference_point)) < 2.0 * kPi) {
     std::cerr << "bhydro: warning: the CG (" << o.cg << ") lies outside the hull '" << o.mesh << "'\n";
   }
@@ -147,6 +150,7 @@ const bool registered = registerCommand(
        app.add_option("--density", o->density, "Water density, kg/m^3");
        app.add_option("--gravity", o->gravity, "Gravity, m/s^2");
        app.add_flag("--quiet", o->quiet, "No progress bar");
+       o->transform.addTo(app);
        return [o] { return run(*o); };
      }});
 

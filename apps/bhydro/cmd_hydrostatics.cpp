@@ -18,6 +18,7 @@ struct Options {
   bool json = false;
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
+  MeshTransformOptions transform;
 };
 
 nlohmann::json matrixJson(const Mat6& m) {
@@ -36,6 +37,8 @@ int run(const Options& o) {
   closed.require_closed = true;  // hydrostatics of an open hull would be silently wrong
   TriangleMesh mesh = loadMesh(o.mesh, &report, closed);
   for (const auto& w : report.warnings) std::cerr << "bhydro: warning: " << w << "\n";
+  o.transform.apply(mesh);
+  warnAboutWaterplane(mesh, o.mass, o.density, "mesh '" + o.mesh + "'");
   const Vec3 cg = o.cg.empty() ? Vec3::Zero() : parseVec3(o.cg, "--cg");
   nlohmann::json out;
   if (o.mass != 0.0) {
@@ -102,6 +105,7 @@ const bool registered = registerCommand({"hydrostatics", "Hydrostatics and equil
                                            app.add_option("--density", o->density, "Water density, kg/m^3");
                                            app.add_option("--gravity", o->gravity, "Gravity, m/s^2");
                                            app.add_flag("--json", o->json, "Print JSON");
+                                           o->transform.addTo(app);
                                            return [o] { return run(*o); };
                                          }});
 

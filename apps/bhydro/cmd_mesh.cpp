@@ -4,6 +4,7 @@
 
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
+#include "cli_util.h"
 #include "command_registry.h"
 
 namespace bhydro::cli {
@@ -14,6 +15,8 @@ struct Options {
   std::vector<std::string> set;
   std::string out;
   std::string check;
+  double mass = 0.0;
+  MeshTransformOptions transform;
 };
 
 int generate(const Options& o) {
@@ -37,7 +40,8 @@ int generate(const Options& o) {
 
 int check(const Options& o) {
   MeshReport report;
-  const TriangleMesh mesh = loadMesh(o.check, &report);
+  TriangleMesh mesh = loadMesh(o.check, &report);
+  o.transform.apply(mesh);
   std::cout << o.check << ": " << mesh.vertices.size() << " vertices, " << mesh.triangleCount() << " triangles\n"
             << "  closed:             " << (report.closed ? "yes" : "no") << " (" << report.open_edges.size()
             << " open edges)\n"
@@ -46,6 +50,10 @@ int check(const Options& o) {
             << "  flipped:            " << (report.flipped ? "yes" : "no") << "\n"
             << "  enclosed volume:    " << mesh.signedVolume() << " m^3\n";
   for (const auto& w : report.warnings) std::cout << "  warning: " << w << "\n";
+  Vec3 lo, hi;
+  mesh.boundingBox(lo, hi);
+  std::cout << "  z range:            " << lo.z() << " .. " << hi.z() << " m\n";
+  warnAboutWaterplane(mesh, o.mass, kDefaultDensity, "mesh '" + o.check + "'");
   return 0;
 }
 
@@ -61,6 +69,8 @@ const bool registered = registerCommand(
        gen->add_option("--out", o->out, "Output OBJ file")->required();
        CLI::App* chk = app.add_subcommand("check", "Validate a mesh file");
        chk->add_option("file", o->check, "Mesh file")->required();
+       chk->add_option("--mass", o->mass, "Body mass, kg: warn when the displacement at z = 0 is far from it");
+       o->transform.addTo(*chk);
        return [o, gen] { return gen->parsed() ? generate(*o) : check(*o); };
      }});
 

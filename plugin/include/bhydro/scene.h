@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bhydro/database_io.h"
 #include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
@@ -27,8 +28,15 @@ struct MeshSourceDef {
   std::string path;                       // resolved path of a mesh file, or empty
   std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley"
   std::map<std::string, double> params;   // generator parameters
+  // A mesh given in body coordinates (e.g. about its CG) placed in the mesh frame the rest of the
+  // body refers to: x' = translate + R(rotate_deg) (scale x), R = Rz(yaw) Ry(pitch) Rx(roll).
+  double scale = 1.0;                      // uniform scale factor (e.g. 0.001 for a file in mm)
+  Vec3 rotate_deg = Vec3::Zero();          // roll, pitch, yaw, degrees
+  Vec3 translate = Vec3::Zero();           // m, applied last
   std::string describe() const;
 };
+// Applies a MeshSourceDef's scale, rotation and translation to a mesh (in that order).
+void applyMeshTransform(TriangleMesh& mesh, double scale, const Vec3& rotate_deg, const Vec3& translate);
 TriangleMesh buildMesh(const MeshSourceDef& source);
 
 struct SpringDef {
@@ -87,6 +95,10 @@ struct BodySceneDef {
   Vec3 angular_velocity = Vec3::Zero();  // rad/s
   BodyForcesDef forces;
   std::string database;                  // hydrodynamic database file (resolved), "auto", or empty
+  // The database object's keys (docs/scene-format.md): `body` (1-based) of a multi-body file, 0 for
+  // the file's only body; and what the file cannot say (density, length_scale, depth, reference_point).
+  int database_body = 0;
+  DatabaseOverrides database_overrides;
   // For scenes built in C++ with a database file: the panel velocities of the same panel solution
   // (bem::solveHydroDatabase(hull, options, &table) with the reference point at the CG, mesh
   // axes), which "quadratic_velocity": "total" needs and a database file does not hold. With

@@ -127,8 +127,18 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
     m.path = resolvePath(base_dir, f.string());
     return m;
   }
-  if (!f.value().is_object()) f.fail("must be a mesh file path or a generator object {\"generator\": ...}");
-  if (!f.has("generator")) f.fail("needs a \"generator\" key");
+  if (!f.value().is_object())
+    f.fail("must be a mesh file path, a file object {\"file\": ...} or a generator object {\"generator\": ...}");
+  // A mesh in body coordinates, placed in the body's mesh frame: scale, then rotate, then translate.
+  if (f.has("scale")) m.scale = f["scale"].positive();
+  if (f.has("rotate")) m.rotate_deg = f["rotate"].vec3();
+  if (f.has("translate")) m.translate = f["translate"].vec3();
+  if (f.has("file")) {
+    f.allowOnly({"file", "scale", "rotate", "translate"});
+    m.path = resolvePath(base_dir, f["file"].string());
+    return m;
+  }
+  if (!f.has("generator")) f.fail("needs a \"file\" or a \"generator\" key");
   m.generator = f["generator"].string();
   static const std::map<std::string, std::set<std::string>> known = {
       {"cylinder", {"radius", "draft", "freeboard", "circumferential", "side_submerged", "side_above", "bottom_rings",
@@ -143,7 +153,7 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
   if (it == known.end())
     f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
   for (auto kv = f.value().begin(); kv != f.value().end(); ++kv) {
-    if (kv.key() == "generator") continue;
+    if (kv.key() == "generator" || kv.key() == "scale" || kv.key() == "rotate" || kv.key() == "translate") continue;
     if (!it->second.count(kv.key())) f[kv.key().c_str()].fail("is not a parameter of generator '" + m.generator + "'");
     m.params[kv.key()] = f[kv.key().c_str()].positive();
   }
@@ -322,8 +332,32 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
     }
   }
   if (f.has("database")) {
-    b.database = f["database"].string();
-    if (b.database.empty()) f["database"].fail("must be a file path or \"auto\"");
+    const Field d = f["database"];
+    if (d.value().is_object()) {
+      // {file, body (1-based), density, length_scale, depth, reference_point}: what the file cannot say.
+      d.allowOnly({"file", "body", "density", "length_scale", "depth", "reference_point"});
+      if (!d.has("file")) d.fail("needs a \"file\" key");
+      b.database = d["file"].string();
+      if (b.database.empty() || b.database == "auto") d["file"].fail("must be a database file path");
+      if (d.has("body")) b.database_body = d["body"].integer(1, 10000);
+      if (d.has("density")) b.database_overrides.density = d["density"].positive();
+      if (d.has("length_scale")) b.database_overrides.length_scale = d["length_scale"].positive();
+      if (d.has("depth")) {
+        if (d["depth"].value().is_string()) {
+          if (d["depth"].string() != "inf") d["depth"].fail("must be a number (m) or \"inf\"");
+          b.database_overrides.depth = kInfiniteDepth;
+        } else {
+          b.database_overrides.depth = d["depth"].positive();
+        }
+      }
+      if (d.has("reference_point")) {
+        b.database_overrides.has_reference_point = true;
+        b.database_overrides.reference_point = d["reference_point"].vec3();
+      }
+    } else {
+      b.database = d.string();
+    }
+    if (b.database.empty()) f["database"].fail("must be a file path, \"auto\" or an object {\"file\": ...}");
     if (b.database != "auto") b.database = resolvePath(base_dir, b.database);
   }
   if ((b.forces.radiation != "none" || b.forces.diffraction) && b.database.empty())

@@ -45,7 +45,30 @@ int iparam(const MeshSourceDef& m, const char* name, int fallback) {
 
 std::string MeshSourceDef::describe() const { return path.empty() ? "generator '" + generator + "'" : "'" + path + "'"; }
 
+void applyMeshTransform(TriangleMesh& mesh, double scale, const Vec3& rotate_deg, const Vec3& translate) {
+  if (!(scale > 0) || !std::isfinite(scale)) throw Error("mesh " + mesh.name + ": scale " + std::to_string(scale) + " is not positive");
+  if (scale != 1.0) mesh.scale(scale);
+  if (!rotate_deg.isZero(0.0) || !translate.isZero(0.0)) {
+    Pose pose;
+    pose.position = translate;
+    pose.orientation = quaternionFromRollPitchYaw(rotate_deg.x() * kPi / 180.0, rotate_deg.y() * kPi / 180.0,
+                                                  rotate_deg.z() * kPi / 180.0);
+    mesh.transform(pose);
+  }
+}
+
+namespace {
+TriangleMesh buildUntransformedMesh(const MeshSourceDef& m);
+}  // namespace
+
 TriangleMesh buildMesh(const MeshSourceDef& m) {
+  TriangleMesh mesh = buildUntransformedMesh(m);
+  applyMeshTransform(mesh, m.scale, m.rotate_deg, m.translate);
+  return mesh;
+}
+
+namespace {
+TriangleMesh buildUntransformedMesh(const MeshSourceDef& m) {
   if (!m.path.empty()) {
     // A floating body's buoyancy is exact only for a closed hull: an open one is an error.
     MeshValidationOptions closed;
@@ -79,6 +102,7 @@ TriangleMesh buildMesh(const MeshSourceDef& m) {
                           param(m, "freeboard", 0.5), iparam(m, "nx", 24), iparam(m, "nz", 8));
   throw Error("unknown mesh generator '" + m.generator + "'");
 }
+}  // namespace
 
 WaveField makeWaveField(const SceneDef& scene) {
   WaveFieldSettings s = scene.water;
@@ -215,7 +239,11 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
   try {
     db = b.database == "auto"
              ? automaticDatabase(b, mesh, inertia, scene, waves, where, total_velocity ? &velocities : nullptr)
-             : loadDatabase(b.database);
+             : [&] {
+                 const MultiBodyDatabase all = loadMultiBodyDatabase(b.database, b.database_overrides);
+                 for (const auto& w : all.warnings) std::fprintf(stderr, "bhydro: warning: %s: %s\n", where.c_str(), w.c_str());
+                 return selectBody(all, b.database_body);
+               }();
     db.validate();
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
@@ -223,6 +251,13 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
   if (std::abs(db.density - scene.water.density) > 1e-6 * scene.water.density)
     std::fprintf(stderr, "bhydro: warning: %s: the database's density %g differs from the scene's %g\n", where.c_str(),
                  db.density, scene.water.density);
+  if (std::abs(db.gravity - scene.water.gravity) > 1e-6 * scene.water.gravity)
+    std::fprintf(stderr, "bhydro: warning: %s: the database's gravity %g differs from the scene's %g\n", where.c_str(),
+                 db.gravity, scene.water.gravity);
+  if (std::isinf(db.depth) != std::isinf(scene.water.depth) ||
+      (!std::isinf(db.depth) && std::abs(db.depth - scene.water.depth) > 1e-6 * scene.water.depth))
+    std::fprintf(stderr, "bhydro: warning: %s: the database's water depth %g m differs from the scene's %g m\n",
+                 where.c_str(), db.depth, scene.water.depth);
   moveReferencePoint(db, b.cg);
   if (b.forces.radiation != "none") {
     if (db.omega.size() < 3) throw Error(where + ": radiation needs a database with at least 3 frequencies");

@@ -79,6 +79,25 @@ void writeComplex(h5::File& f, const std::string& group, const std::vector<std::
   f.writeDoubles(group + "/phase", dims, ph.data(), "Phase angle of " + what, "rad");
 }
 
+// /bem_data/code and /simulation_parameters (scaled = 0: the coefficients are normalised).
+void writeSimulationParameters(h5::File& f, double rho, double g, double depth, const std::vector<double>& omega,
+                               const std::vector<double>& heading) {
+  const std::size_t nf = omega.size(), nh = heading.size();
+  f.writeString("/bem_data/code", "bullet-hydro");
+  const double zero = 0.0;
+  f.writeDoubles("/simulation_parameters/scaled", {1}, &zero);
+  f.writeDoubles("/simulation_parameters/g", {1}, &g, "Gravitational acceleration", "m/s^2");
+  f.writeDoubles("/simulation_parameters/rho", {1}, &rho, "Water density", "kg/m^3");
+  std::vector<double> periods(nf), deg(nh);
+  for (std::size_t w = 0; w < nf; ++w) periods[w] = omega[w] > 0 ? 2 * kPi / omega[w] : INFINITY;
+  for (std::size_t h = 0; h < nh; ++h) deg[h] = heading[h] * 180.0 / kPi;
+  f.writeDoubles("/simulation_parameters/T", {nf}, periods.data(), "Wave periods", "s");
+  f.writeDoubles("/simulation_parameters/w", {nf}, omega.data(), "Wave frequencies", "rad/s");
+  if (std::isinf(depth)) f.writeString("/simulation_parameters/water_depth", "infinite");
+  else f.writeDoubles("/simulation_parameters/water_depth", {1}, &depth, "Water depth", "m");
+  f.writeDoubles("/simulation_parameters/wave_dir", {nh}, deg.data(), "Wave direction", "deg");
+}
+
 struct BodyBlock {
   std::size_t rows = 6;  // dof of body1
   std::size_t cols = 6;  // all dofs in the file (6 x bodies)
@@ -91,19 +110,8 @@ void saveDatabaseBemio(const HydroDatabase& db, const std::string& path) {
   h5::File f(path, h5::File::Mode::kCreate);
   const std::size_t nf = db.omega.size(), nh = db.heading.size();
   const double rho = db.density, g = db.gravity;
-  f.writeString("/bem_data/code", "bullet-hydro");
-  const double zero = 0.0, one = 1.0, six = 6.0;
-  f.writeDoubles("/simulation_parameters/scaled", {1}, &zero);
-  f.writeDoubles("/simulation_parameters/g", {1}, &db.gravity, "Gravitational acceleration", "m/s^2");
-  f.writeDoubles("/simulation_parameters/rho", {1}, &db.density, "Water density", "kg/m^3");
-  std::vector<double> periods(nf), deg(nh);
-  for (std::size_t w = 0; w < nf; ++w) periods[w] = db.omega[w] > 0 ? 2 * kPi / db.omega[w] : INFINITY;
-  for (std::size_t h = 0; h < nh; ++h) deg[h] = db.heading[h] * 180.0 / kPi;
-  f.writeDoubles("/simulation_parameters/T", {nf}, periods.data(), "Wave periods", "s");
-  f.writeDoubles("/simulation_parameters/w", {nf}, db.omega.data(), "Wave frequencies", "rad/s");
-  if (std::isinf(db.depth)) f.writeString("/simulation_parameters/water_depth", "infinite");
-  else f.writeDoubles("/simulation_parameters/water_depth", {1}, &db.depth, "Water depth", "m");
-  f.writeDoubles("/simulation_parameters/wave_dir", {nh}, deg.data(), "Wave direction", "deg");
+  writeSimulationParameters(f, db.density, db.gravity, db.depth, db.omega, db.heading);
+  const double one = 1.0, six = 6.0;
 
   f.writeString("/body1/properties/name", "body1");
   f.writeDoubles("/body1/properties/body_number", {1}, &one);
@@ -236,21 +244,22 @@ std::vector<double> readScaled(const h5::File& f, const std::string& ds, const s
   return u;
 }
 
-std::vector<Mat6> readMatrices(const h5::File& f, const std::string& ds, std::size_t nf, const BodyBlock& bb,
-                               const std::vector<double>& scale) {
+// [6][cols][Nf] -> per frequency the 6 x cols block of rows (body rows, every body's columns).
+std::vector<Eigen::MatrixXd> readMatrices(const h5::File& f, const std::string& ds, std::size_t nf, const BodyBlock& bb,
+                                          const std::vector<double>& scale) {
   const auto v = readScaled(f, ds, {bb.rows, bb.cols, nf}, [&](std::size_t k) { return scale[k % nf]; });
-  std::vector<Mat6> out(nf);
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j)
+  std::vector<Eigen::MatrixXd> out(nf, Eigen::MatrixXd(6, static_cast<Eigen::Index>(bb.cols)));
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < bb.cols; ++j)
       for (std::size_t w = 0; w < nf; ++w) out[w](i, j) = v[(i * bb.cols + j) * nf + w];
   return out;
 }
 
-Mat6 readMat6(const h5::File& f, const std::string& ds, const BodyBlock& bb, double scale) {
+Eigen::MatrixXd readRows(const h5::File& f, const std::string& ds, const BodyBlock& bb, double scale) {
   const auto v = readScaled(f, ds, {bb.rows, bb.cols}, [&](std::size_t) { return scale; });
-  Mat6 m;
-  for (int i = 0; i < 6; ++i)
-    for (int j = 0; j < 6; ++j) m(i, j) = v[i * bb.cols + j];
+  Eigen::MatrixXd m(6, static_cast<Eigen::Index>(bb.cols));
+  for (std::size_t i = 0; i < 6; ++i)
+    for (std::size_t j = 0; j < bb.cols; ++j) m(i, j) = v[i * bb.cols + j];
   return m;
 }
 
@@ -311,9 +320,9 @@ std::vector<std::vector<Vec6>> readReal(const h5::File& f, const std::string& ds
 
 }  // namespace
 
-HydroDatabase loadDatabaseBemio(const std::string& path) {
+MultiBodyDatabase readBemio(const std::string& path) {
   h5::File f(path, h5::File::Mode::kRead);
-  HydroDatabase db;
+  MultiBodyDatabase db;
   db.source = path;
   const std::string sp = "/simulation_parameters";
   db.density = f.readScalar(sp + "/rho");
@@ -339,63 +348,168 @@ HydroDatabase loadDatabaseBemio(const std::string& path) {
     if (same) db.heading = rad;
   }
   if (!f.exists("/body1")) f.fail("/body1", "missing (no body in the file)");
-  BodyBlock bb;
-  {
-    std::vector<hsize_t> dims;
-    f.readDoubles(kHc + "/added_mass/all", &dims);
-    if (dims.size() != 3 || dims[0] != 6 || dims[1] % 6 != 0 || dims[2] != nf) {
-      std::ostringstream s;
-      s << "has rank " << dims.size() << " or shape not [6][6*bodies][" << nf << "]";
-      f.fail(kHc + "/added_mass/all", s.str());
-    }
-    bb.cols = dims[1];  // multi-body files: the body's own 6x6 block is columns 0..5 for body1
-  }
+  std::size_t B = 0;
+  while (f.exists("/body" + std::to_string(B + 1))) ++B;
+  const Eigen::Index n = static_cast<Eigen::Index>(6 * B);
   const double rho = db.density, g = db.gravity;
   const double sA = scaled ? 1.0 : rho, sX = scaled ? 1.0 : rho * g;
   std::vector<double> sB(nf);
   for (std::size_t w = 0; w < nf; ++w) sB[w] = scaled ? 1.0 : rho * db.omega[w];
-  db.added_mass = readMatrices(f, kHc + "/added_mass/all", nf, bb, std::vector<double>(nf, sA));
-  db.damping = readMatrices(f, kHc + "/radiation_damping/all", nf, bb, sB);
-  const bool inf_estimated =
-      f.exists("/bullet_hydro/added_mass_inf_estimated") && f.readScalar("/bullet_hydro/added_mass_inf_estimated") != 0.0;
-  if (f.exists(kHc + "/added_mass/inf_freq") && !inf_estimated) {
-    db.has_added_mass_inf = true;
-    db.added_mass_inf = readMat6(f, kHc + "/added_mass/inf_freq", bb, sA);
-  }
-  if (f.exists(kHc + "/linear_restoring_stiffness"))
-    db.hydrostatic_stiffness = readMat6(f, kHc + "/linear_restoring_stiffness", bb, sX);
-  db.excitation = readComplex(f, kHc + "/excitation", nh, nf, sX, true);
-  db.froude_krylov = readComplex(f, kHc + "/excitation/froude-krylov", nh, nf, sX, true);
-  db.diffraction = readComplex(f, kHc + "/excitation/scattering", nh, nf, sX, true);
-  db.drift_far_field = readReal(f, kHc + "/mean_drift/momentum_conservation/val", nh, nf, sX);
-  db.drift_near_field = readReal(f, kHc + "/mean_drift/pressure_integration/val", nh, nf, sX);
-  if (db.drift_near_field.empty())
-    db.drift_near_field = readReal(f, kHc + "/mean_drift/control_surface/val", nh, nf, sX);
-
-  const std::string pr = "/body1/properties";
-  if (f.exists(pr + "/cg")) {
-    const auto cg = f.readDoubles(pr + "/cg", 3);
-    db.reference_point = Vec3(cg[0], cg[1], cg[2]);
-  }
-  if (f.exists(pr + "/cb")) {
-    const auto cb = f.readDoubles(pr + "/cb", 3);
-    db.center_of_buoyancy = Vec3(cb[0], cb[1], cb[2]);
-  }
-  if (f.exists(pr + "/disp_vol")) db.volume = f.readScalar(pr + "/disp_vol");
-
-  if (!f.exists(pr + "/cg") && f.exists("/bullet_hydro/reference_point")) {
-    const auto r = f.readDoubles("/bullet_hydro/reference_point", 3);
-    db.reference_point = Vec3(r[0], r[1], r[2]);
-  }
+  db.added_mass.assign(nf, Eigen::MatrixXd::Zero(n, n));
+  db.damping.assign(nf, Eigen::MatrixXd::Zero(n, n));
   const BodyBlock six;
-  if (f.exists("/bullet_hydro/added_mass_zero")) {
-    db.has_added_mass_zero = true;
-    db.added_mass_zero = readMat6(f, "/bullet_hydro/added_mass_zero", six, 1.0);
+  // Copies a per-body [6]-row table into the 6B-long vectors of `out`.
+  auto place = [&](std::vector<std::vector<Eigen::VectorXcd>>& out, const std::vector<std::vector<CVec6>>& t, std::size_t b) {
+    if (t.empty()) return;
+    if (out.empty()) out.assign(nh, std::vector<Eigen::VectorXcd>(nf, Eigen::VectorXcd::Zero(n)));
+    for (std::size_t h = 0; h < nh; ++h)
+      for (std::size_t w = 0; w < nf; ++w) out[h][w].segment<6>(6 * static_cast<Eigen::Index>(b)) = t[h][w];
+  };
+  auto placeReal = [&](std::vector<std::vector<Eigen::VectorXd>>& out, const std::vector<std::vector<Vec6>>& t, std::size_t b) {
+    if (t.empty()) return;
+    if (out.empty()) out.assign(nh, std::vector<Eigen::VectorXd>(nf, Eigen::VectorXd::Zero(n)));
+    for (std::size_t h = 0; h < nh; ++h)
+      for (std::size_t w = 0; w < nf; ++w) out[h][w].segment<6>(6 * static_cast<Eigen::Index>(b)) = t[h][w];
+  };
+  for (std::size_t b = 0; b < B; ++b) {
+    const std::string body = "/body" + std::to_string(b + 1), hc = body + "/hydro_coeffs";
+    BodyBlock bb;
+    {
+      std::vector<hsize_t> dims;
+      f.readDoubles(hc + "/added_mass/all", &dims);
+      if (dims.size() != 3 || dims[0] != 6 || dims[1] != 6 * B || dims[2] != nf) {
+        std::ostringstream s;
+        s << "has shape [";
+        for (std::size_t i = 0; i < dims.size(); ++i) s << (i ? "," : "") << dims[i];
+        s << "], expected [6][" << 6 * B << "][" << nf << "] (" << B << " bodies, " << nf << " frequencies)";
+        f.fail(hc + "/added_mass/all", s.str());
+      }
+      bb.cols = dims[1];  // body b's rows, every body's columns
+    }
+    const auto o = static_cast<Eigen::Index>(6 * b);
+    const auto A = readMatrices(f, hc + "/added_mass/all", nf, bb, std::vector<double>(nf, sA));
+    const auto D = readMatrices(f, hc + "/radiation_damping/all", nf, bb, sB);
+    for (std::size_t w = 0; w < nf; ++w) {
+      db.added_mass[w].middleRows(o, 6) = A[w];
+      db.damping[w].middleRows(o, 6) = D[w];
+    }
+    const bool inf_estimated =
+        f.exists("/bullet_hydro/added_mass_inf_estimated") && f.readScalar("/bullet_hydro/added_mass_inf_estimated") != 0.0;
+    if (f.exists(hc + "/added_mass/inf_freq") && !inf_estimated) {
+      if (!db.has_added_mass_inf) db.added_mass_inf = Eigen::MatrixXd::Zero(n, n);
+      db.has_added_mass_inf = true;
+      db.added_mass_inf.middleRows(o, 6) = readRows(f, hc + "/added_mass/inf_freq", bb, sA);
+    }
+    MultiBodyDatabase::Body props;
+    props.name = "body" + std::to_string(b + 1);
+    if (f.exists(hc + "/linear_restoring_stiffness"))
+      props.hydrostatic_stiffness = readRows(f, hc + "/linear_restoring_stiffness", six, sX);
+    place(db.excitation, readComplex(f, hc + "/excitation", nh, nf, sX, true), b);
+    place(db.froude_krylov, readComplex(f, hc + "/excitation/froude-krylov", nh, nf, sX, true), b);
+    place(db.diffraction, readComplex(f, hc + "/excitation/scattering", nh, nf, sX, true), b);
+    placeReal(db.drift_far_field, readReal(f, hc + "/mean_drift/momentum_conservation/val", nh, nf, sX), b);
+    auto near = readReal(f, hc + "/mean_drift/pressure_integration/val", nh, nf, sX);
+    if (near.empty()) near = readReal(f, hc + "/mean_drift/control_surface/val", nh, nf, sX);
+    placeReal(db.drift_near_field, near, b);
+    const std::string pr = body + "/properties";
+    if (f.exists(pr + "/name") && f.isString(pr + "/name")) props.name = f.readString(pr + "/name");
+    if (f.exists(pr + "/cg")) {
+      const auto cg = f.readDoubles(pr + "/cg", 3);
+      props.reference_point = props.cg = Vec3(cg[0], cg[1], cg[2]);
+    }
+    if (f.exists(pr + "/cb")) {
+      const auto cb = f.readDoubles(pr + "/cb", 3);
+      props.center_of_buoyancy = Vec3(cb[0], cb[1], cb[2]);
+    }
+    if (f.exists(pr + "/disp_vol")) props.volume = f.readScalar(pr + "/disp_vol");
+    db.bodies.push_back(props);
   }
-  if (f.exists("/bullet_hydro/mass_matrix")) db.mass_matrix = readMat6(f, "/bullet_hydro/mass_matrix", six, 1.0);
-  db.rao = readComplex(f, "/bullet_hydro/rao", nh, nf, 1.0, false);
+  // bullet-hydro's extension (one-body files; /bullet_hydro/bodyK/... for several).
+  for (std::size_t b = 0; b < B; ++b) {
+    const std::string ext = B == 1 ? "/bullet_hydro" : "/bullet_hydro/body" + std::to_string(b + 1);
+    if (!f.exists("/body" + std::to_string(b + 1) + "/properties/cg") && f.exists(ext + "/reference_point")) {
+      const auto r = f.readDoubles(ext + "/reference_point", 3);
+      db.bodies[b].reference_point = db.bodies[b].cg = Vec3(r[0], r[1], r[2]);
+    }
+    if (f.exists(ext + "/mass_matrix")) db.bodies[b].mass_matrix = readRows(f, ext + "/mass_matrix", six, 1.0);
+  }
+  if (B == 1) {
+    if (f.exists("/bullet_hydro/added_mass_zero")) {
+      db.has_added_mass_zero = true;
+      db.added_mass_zero = readRows(f, "/bullet_hydro/added_mass_zero", six, 1.0);
+    }
+    place(db.rao, readComplex(f, "/bullet_hydro/rao", nh, nf, 1.0, false), 0);
+  }
   db.validate();
   return db;
+}
+
+HydroDatabase loadDatabaseBemio(const std::string& path) { return selectBody(readBemio(path)); }
+
+}  // namespace bhydro
+
+namespace bhydro {
+
+// Several bodies in the BEMIO layout: /bodyK/hydro_coeffs/added_mass/all [6][6B][Nf] (body K's
+// rows, every body's columns, as WEC-Sim's writeBEMIOH5.m), excitation [6][Nh][Nf] per body.
+// One body is written by saveDatabaseBemio (with the impulse response function).
+void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) {
+  db.validate();
+  if (db.bodyCount() == 1) return saveDatabaseBemio(db.body(0), path);
+  h5::File f(path, h5::File::Mode::kCreate);
+  const std::size_t nf = db.omega.size(), nh = db.heading.size(), B = db.bodyCount(), n = 6 * B;
+  const double rho = db.density, g = db.gravity;
+  writeSimulationParameters(f, db.density, db.gravity, db.depth, db.omega, db.heading);
+  const double six = 6.0;
+  f.writeString("/bullet_hydro/time_convention", "exp(-i omega t)");
+  f.writeDoubles("/bullet_hydro/heading_rad", {nh}, db.heading.data(), "Wave headings", "rad");
+  for (std::size_t b = 0; b < B; ++b) {
+    const auto& body = db.bodies[b];
+    const std::string k = "/body" + std::to_string(b + 1), hc = k + "/hydro_coeffs";
+    const double number = double(b + 1), start = double(6 * b + 1), end = double(6 * b + 6);
+    f.writeString(k + "/properties/name", body.name);
+    f.writeDoubles(k + "/properties/body_number", {1}, &number);
+    f.writeDoubles(k + "/properties/cg", {3}, body.reference_point.data(), "Center of gravity", "m");
+    f.writeDoubles(k + "/properties/cb", {3}, body.center_of_buoyancy.data(), "Center of buoyancy", "m");
+    f.writeDoubles(k + "/properties/disp_vol", {1}, &body.volume, "Displaced volume", "m^3");
+    f.writeDoubles(k + "/properties/dof", {1}, &six, "Degrees of freedom");
+    f.writeDoubles(k + "/properties/dof_start", {1}, &start, "Degrees of freedom");
+    f.writeDoubles(k + "/properties/dof_end", {1}, &end, "Degrees of freedom");
+    const Eigen::Index o = static_cast<Eigen::Index>(6 * b);
+    auto rows = [&](const std::vector<Eigen::MatrixXd>& m, const std::vector<double>& scale) {
+      std::vector<double> out(6 * n * nf);
+      for (Eigen::Index i = 0; i < 6; ++i)
+        for (std::size_t j = 0; j < n; ++j)
+          for (std::size_t w = 0; w < nf; ++w)
+            out[(i * n + j) * nf + w] = scale[w] == 0.0 ? 0.0 : m[w](o + i, static_cast<Eigen::Index>(j)) / scale[w];
+      return out;
+    };
+    std::vector<double> rw(nf);
+    for (std::size_t w = 0; w < nf; ++w) rw[w] = rho * db.omega[w];
+    f.writeDoubles(hc + "/added_mass/all", {6, n, nf}, rows(db.added_mass, std::vector<double>(nf, rho)).data(),
+                   "Added mass (normalized by rho)", "kg");
+    f.writeDoubles(hc + "/radiation_damping/all", {6, n, nf}, rows(db.damping, rw).data(),
+                   "Radiation damping (normalized by rho*w)", "N-s/m");
+    if (db.has_added_mass_inf)
+      f.writeDoubles(hc + "/added_mass/inf_freq", {6, n}, rows({db.added_mass_inf}, {rho}).data(),
+                     "Infinite frequency added mass (normalized by rho)", "kg");
+    f.writeDoubles(hc + "/linear_restoring_stiffness", {6, 6}, packMat6(body.hydrostatic_stiffness, rho * g).data(),
+                   "Hydrostatic stiffness matrix (normalized by rho*g)", "N/m");
+    auto part = [&](const std::vector<std::vector<Eigen::VectorXcd>>& t, const std::string& group, const std::string& what) {
+      if (t.empty()) return;
+      std::vector<std::vector<CVec6>> mine(nh, std::vector<CVec6>(nf));
+      for (std::size_t h = 0; h < nh; ++h)
+        for (std::size_t w = 0; w < nf; ++w) mine[h][w] = t[h][w].segment<6>(o);
+      writeComplex(f, group, mine, nh, nf, rho * g, what);
+    };
+    part(db.excitation, hc + "/excitation", "excitation force");
+    part(db.froude_krylov, hc + "/excitation/froude-krylov", "Froude-Krylov force");
+    part(db.diffraction, hc + "/excitation/scattering", "scattering force");
+    const std::string ext = "/bullet_hydro" + k;
+    f.writeDoubles(ext + "/reference_point", {3}, body.reference_point.data(), "Reference point", "m");
+    if (!body.mass_matrix.isZero(0.0))
+      f.writeDoubles(ext + "/mass_matrix", {6, 6}, packMat6(body.mass_matrix, 1.0).data(), "Mass matrix", "kg");
+  }
 }
 
 }  // namespace bhydro

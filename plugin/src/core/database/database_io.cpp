@@ -3,10 +3,13 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 
 #include "bhydro/error.h"
 #include "h5_util.h"
+#include "text_util.h"
 
 namespace bhydro {
 namespace {
@@ -29,60 +32,91 @@ void saveDatabase(const HydroDatabase& db, const std::string& path) {
               "' (use .json or .h5)");
 }
 
-HydroDatabase loadDatabase(const std::string& path) {
+namespace {
+
+bool isBemio(const std::string& path) {
+  h5::File f(path, h5::File::Mode::kRead);
+  return f.exists("/simulation_parameters");
+}
+
+// What a scene says where a file cannot: WAMIT takes them in its reader (they dimensionalise its
+// coefficients); for dimensional formats a density rescales every hydrodynamic coefficient
+// (all proportional to rho; masses are not), depth and the reference point are recorded.
+void applyOverrides(MultiBodyDatabase& db, const DatabaseOverrides& ov) {
+  if (!std::isnan(ov.density)) {
+    if (!(ov.density > 0)) throw Error("hydrodynamic database '" + db.source + "': density " + std::to_string(ov.density) + " is not positive");
+    const double s = ov.density / db.density;
+    for (auto& a : db.added_mass) a *= s;
+    for (auto& d : db.damping) d *= s;
+    if (db.has_added_mass_inf) db.added_mass_inf *= s;
+    if (db.has_added_mass_zero) db.added_mass_zero *= s;
+    for (auto* t : {&db.excitation, &db.froude_krylov, &db.diffraction})
+      for (auto& row : *t)
+        for (auto& v : row) v *= s;
+    for (auto* t : {&db.drift_near_field, &db.drift_far_field})
+      for (auto& row : *t)
+        for (auto& v : row) v *= s;
+    for (auto& b : db.bodies) b.hydrostatic_stiffness *= s;
+    db.density = ov.density;
+  }
+  if (!std::isnan(ov.depth)) db.depth = ov.depth > 0 ? ov.depth : kInfiniteDepth;
+  if (!std::isnan(ov.length_scale) && ov.length_scale != 1.0)
+    throw Error("hydrodynamic database '" + db.source + "': 'length_scale' applies to WAMIT files only");
+  if (ov.has_reference_point) {
+    if (db.bodyCount() != 1)
+      throw Error("hydrodynamic database '" + db.source + "': a reference_point cannot be given for a file of " +
+                  std::to_string(db.bodyCount()) + " bodies");
+    db.bodies[0].reference_point = ov.reference_point;
+  }
+}
+
+}  // namespace
+
+MultiBodyDatabase loadMultiBodyDatabase(const std::string& path, const DatabaseOverrides& ov) {
   const std::string e = lowerExtension(path);
-  if (e == ".json") return loadDatabaseJson(path);
-  if ((e == ".h5" || e == ".hdf5" || e == ".nc") && fs::is_regular_file(path) && h5::isHdf5File(path)) {
+  MultiBodyDatabase db;
+  if (e == ".json") {
+    db = readDatabaseJson(path);
+  } else if (e == ".nc") {
+    if (!fs::exists(path)) throw Error("hydrodynamic database '" + path + "' not found");
+    db = (h5::isHdf5File(path) && isBemio(path)) ? readBemio(path) : readCapytaine(path);
+  } else if (e == ".h5" || e == ".hdf5") {
+    if (!fs::exists(path)) throw Error("hydrodynamic database '" + path + "' not found");
     // BEMIO files have /simulation_parameters; other HDF5 files are taken as NetCDF4 (Capytaine).
-    bool bemio = false;
-    {
-      h5::File f(path, h5::File::Mode::kRead);
-      bemio = f.exists("/simulation_parameters");
-    }
-    return bemio ? loadDatabaseBemio(path) : importCapytaine(path);
+    db = (h5::isHdf5File(path) && !isBemio(path)) ? readCapytaine(path) : readBemio(path);
+  } else if (e == ".out" || e == ".1" || e == ".2" || e == ".3" || e == ".3fk" || e == ".3sc" || e == ".4" ||
+             e == ".hst" || e == ".8" || e == ".9") {
+    return readWamit(path, ov);
+  } else if (fs::is_directory(path) || text::lower(fs::path(path).filename().string()) == "nemoh.cal") {
+    db = readNemoh(path);
+  } else if (fs::is_regular_file(path) && h5::isHdf5File(path)) {
+    db = isBemio(path) ? readBemio(path) : readCapytaine(path);
+  } else if (fs::is_regular_file(path + ".1") || fs::is_regular_file(path + ".out")) {
+    return readWamit(path, ov);
+  } else if (!fs::exists(path)) {
+    throw Error("hydrodynamic database '" + path + "' not found");
+  } else {
+    throw Error("hydrodynamic database '" + path +
+                "': unknown format (expected .json, .h5, .nc, a WAMIT .out, .1 or base name, or a NEMOH folder or Nemoh.cal)");
   }
-  if (e == ".h5" || e == ".hdf5") return loadDatabaseBemio(path);  // reports what is wrong
-  if (e == ".nc") return importCapytaine(path);
-  for (const char* w : {".1", ".2", ".3", ".3fk", ".3sc", ".4", ".hst"})
-    if (e == w) return importWamit(path);
-  if (fs::is_directory(path)) return importNemoh(path);
-  if (fs::is_regular_file(path) && h5::isHdf5File(path)) {
-    // BEMIO files have /simulation_parameters; anything else HDF5 is taken as NetCDF4.
-    bool bemio = false;
-    {
-      h5::File f(path, h5::File::Mode::kRead);
-      bemio = f.exists("/simulation_parameters");
-    }
-    return bemio ? loadDatabaseBemio(path) : importCapytaine(path);
-  }
-  if (fs::is_regular_file(path + ".1")) return importWamit(path);
-  if (!fs::exists(path)) throw Error("hydrodynamic database '" + path + "' not found");
-  throw Error("hydrodynamic database '" + path +
-              "': unknown format (expected .json, .h5, .nc, a WAMIT .1 or base name, or a NEMOH folder)");
+  applyOverrides(db, ov);
+  return db;
 }
 
-}  // namespace bhydro
+HydroDatabase loadDatabase(const std::string& path) { return selectBody(loadMultiBodyDatabase(path)); }
 
-// Temporary: the single-body readers wrapped (replaced reader by reader on branch db-import).
-namespace bhydro {
-MultiBodyDatabase loadMultiBodyDatabase(const std::string& path, const DatabaseOverrides&) {
-  return MultiBodyDatabase::fromSingle(loadDatabase(path));
-}
 void saveMultiBodyDatabase(const MultiBodyDatabase& db, const std::string& path) {
-  saveDatabase(selectBody(db), path);
+  const std::string e = lowerExtension(path);
+  if (e == ".json") {
+    const std::string text = multiBodyDatabaseToJsonString(db);
+    std::ofstream out(path, std::ios::binary);
+    if (!out) throw Error("cannot write hydrodynamic database '" + path + "'");
+    out << text << '\n';
+    if (!out) throw Error("error writing hydrodynamic database '" + path + "'");
+    return;
+  }
+  if (e == ".h5" || e == ".hdf5") return saveMultiBodyBemio(db, path);
+  throw Error("cannot save hydrodynamic database '" + path + "': unknown extension '" + e + "' (use .json or .h5)");
 }
-std::string multiBodyDatabaseToJsonString(const MultiBodyDatabase& db) { return databaseToJsonString(selectBody(db)); }
-MultiBodyDatabase multiBodyDatabaseFromJsonString(const std::string& text, const std::string& source) {
-  return MultiBodyDatabase::fromSingle(databaseFromJsonString(text, source));
-}
-MultiBodyDatabase readDatabaseJson(const std::string& path) { return MultiBodyDatabase::fromSingle(loadDatabaseJson(path)); }
-MultiBodyDatabase readBemio(const std::string& path) { return MultiBodyDatabase::fromSingle(loadDatabaseBemio(path)); }
-MultiBodyDatabase readWamit(const std::string& path, const DatabaseOverrides&) {
-  return MultiBodyDatabase::fromSingle(importWamit(path));
-}
-MultiBodyDatabase readNemoh(const std::string& path, const NemohOptions& o) {
-  return MultiBodyDatabase::fromSingle(importNemoh(path, o));
-}
-MultiBodyDatabase readCapytaine(const std::string& path) { return MultiBodyDatabase::fromSingle(importCapytaine(path)); }
-void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) { saveDatabaseBemio(selectBody(db), path); }
+
 }  // namespace bhydro
