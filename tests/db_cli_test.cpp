@@ -12,6 +12,7 @@
 #include "bhydro/database_io.h"
 #include "bhydro/mesh.h"
 #include "bhydro/mesh_generators.h"
+#include "bhydro/scene.h"
 #include "test_support.h"
 
 using namespace bhydro;
@@ -169,7 +170,7 @@ TEST(DbCli, InfoConvertAndErrors) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("frequencies   3 (0.6 .. 2 rad/s)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("headings      2 (0 .. 45 deg)"), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("reference point 0 0 -0.3"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("reference point (0, 0, -0.3) m"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("A(inf)"), std::string::npos) << r.output;  // Capytaine file without omega = inf: missing
   r = test::runCli("db convert " + dir + "/cyl.nc " + dir + "/cyl.json --density 1000");
   ASSERT_EQ(r.exit_code, 0) << r.output;
@@ -190,7 +191,9 @@ TEST(DbCli, InfoConvertAndErrors) {
 }
 
 TEST(DbCli, PlotWritesPngs) {
-  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0) GTEST_SKIP() << "no python3 matplotlib";
+  if (std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") != 0 &&
+      std::system("/usr/bin/python3 -c 'import matplotlib' >/dev/null 2>&1") != 0)
+    GTEST_SKIP() << "no python3 with matplotlib";
   const std::string dir = test::scratchDir("db_plot");
   saveMultiBodyDatabase(solvedCylinder(), dir + "/cyl.json");
   const auto r = test::runCli("db plot " + dir + "/cyl.json --out " + dir + "/png");
@@ -226,4 +229,57 @@ TEST(MeshTransformCli, TranslatedHullGivesTheRightVolumeAndWarnsWhenSubmerged) {
   r = test::runCli("hydrostatics " + dir + "/box.obj --translate 0,x,0");
   EXPECT_NE(r.exit_code, 0);
   EXPECT_NE(r.output.find("--translate"), std::string::npos) << r.output;
+}
+
+TEST(SceneDatabaseObject, BodyOfAMultiBodyFileAndMeshTransform) {
+  const std::string dir = test::scratchDir("scene_database_object");
+  // The two-body database of the round trip: body 2 ('copy') is named by the scene.
+  MultiBodyDatabase two = solvedCylinder();
+  two.bodies.push_back(two.bodies[0]);
+  two.bodies[1].name = "copy";
+  for (auto* v : {&two.added_mass, &two.damping})
+    for (auto& m : *v) {
+      Eigen::MatrixXd g = Eigen::MatrixXd::Zero(12, 12);
+      g.topLeftCorner(6, 6) = m;
+      g.bottomRightCorner(6, 6) = 2.0 * m;
+      m = g;
+    }
+  for (auto* m : {&two.added_mass_inf, &two.added_mass_zero}) {
+    Eigen::MatrixXd g = Eigen::MatrixXd::Zero(12, 12);
+    g.topLeftCorner(6, 6) = *m;
+    g.bottomRightCorner(6, 6) = 2.0 * *m;
+    *m = g;
+  }
+  for (auto* t : {&two.excitation, &two.froude_krylov, &two.diffraction})
+    for (auto& row : *t)
+      for (auto& v : row) {
+        Eigen::VectorXcd g(12);
+        g << v, v;
+        v = g;
+      }
+  two.rao.clear();
+  saveMultiBodyDatabase(two, dir + "/two.json");
+  auto scene = [&](const std::string& database) {
+    return R"({"bodies": [{"name": "b", "mesh": {"generator": "cylinder", "radius": 1, "draft": 1, "translate": [0, 0, -0.25]},
+               "mass": 2000, "cg": [0, 0, -0.5], "database": )" +
+           database + R"(}]})";
+  };
+  const SceneDef def = parseScene(scene(R"({"file": ")" + dir + R"(/two.json", "body": 2, "density": 1000, "depth": "inf"})"), "s");
+  ASSERT_EQ(def.bodies.size(), 1u);
+  EXPECT_EQ(def.bodies[0].database_body, 2);
+  EXPECT_EQ(def.bodies[0].database_overrides.density, 1000.0);
+  EXPECT_EQ(def.bodies[0].mesh.translate, Vec3(0, 0, -0.25));
+  Vec3 lo, hi;
+  buildMesh(def.bodies[0].mesh).boundingBox(lo, hi);
+  EXPECT_NEAR(lo.z(), -1.25, 1e-12);  // the keel at draft 1 moved down 0.25 m
+  EXPECT_NEAR(hi.z(), 0.25, 1e-12);   // the deck at freeboard 0.5
+  // Without `body`, a file of two bodies is refused by name when the simulation loads it.
+  const std::string e = test::errorOf([&] {
+    Simulation sim(parseScene(scene(R"({"file": ")" + dir + R"(/two.json"})"), "s"));
+  });
+  EXPECT_NE(e.find("2 bodies (1 'cyl', 2 'copy')"), std::string::npos) << e;
+  EXPECT_NE(test::errorOf([&] { parseScene(scene(R"({"file": "x.json", "body": 0})"), "s"); }).find("body"),
+            std::string::npos);
+  EXPECT_NE(test::errorOf([&] { parseScene(scene(R"({"file": "x.json", "bdy": 1})"), "s"); }).find("bdy"),
+            std::string::npos);
 }

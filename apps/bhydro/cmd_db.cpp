@@ -20,7 +20,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct Options {
-  std::string file, in, out, plot, plot_dir, python = "python3";
+  std::string file, in, out, plot, plot_dir, python;  // python: empty = python3, then /usr/bin/python3
   double density = std::numeric_limits<double>::quiet_NaN();
   double length_scale = std::numeric_limits<double>::quiet_NaN();
   double depth = std::numeric_limits<double>::quiet_NaN();
@@ -52,6 +52,12 @@ std::string range(const std::vector<double>& v, double scale, const char* unit) 
   return s.str();
 }
 
+std::string point(const Vec3& p) {
+  std::ostringstream s;
+  s << std::setprecision(6) << "(" << p.x() << ", " << p.y() << ", " << p.z() << ")";
+  return s.str();
+}
+
 int info(const Options& o) {
   const MultiBodyDatabase db = load(o.file, o);
   std::cout << std::setprecision(6);
@@ -66,8 +72,8 @@ int info(const Options& o) {
             << "bodies        " << db.bodyCount() << "\n";
   for (std::size_t b = 0; b < db.bodyCount(); ++b) {
     const auto& body = db.bodies[b];
-    std::cout << "  " << b + 1 << " '" << body.name << "': reference point " << body.reference_point.transpose()
-              << " m, CG " << body.cg.transpose() << " m, volume " << body.volume << " m^3"
+    std::cout << "  " << b + 1 << " '" << body.name << "': reference point " << point(body.reference_point)
+              << " m, CG " << point(body.cg) << " m, volume " << body.volume << " m^3"
               << (body.hydrostatic_stiffness.isZero(0.0) ? ", no hydrostatics" : "")
               << (body.mass_matrix.isZero(0.0) ? ", no mass matrix" : "") << "\n";
   }
@@ -107,13 +113,23 @@ std::string plotScript() {
 int plot(const Options& o) {
   const MultiBodyDatabase db = load(o.plot, o);
   const std::string script = plotScript();
-  if (std::system((o.python + " -c \"import matplotlib\" >/dev/null 2>&1").c_str()) != 0)
-    throw Error("bhydro db plot needs " + o.python + " with matplotlib (Debian: python3-matplotlib); '" + o.python +
-                " -c \"import matplotlib\"' failed");
+  // The first interpreter with matplotlib: --python, else python3 on the PATH, else Debian's.
+  std::vector<std::string> candidates = o.python.empty() ? std::vector<std::string>{"python3", "/usr/bin/python3"}
+                                                         : std::vector<std::string>{o.python};
+  std::string python, tried;
+  for (const auto& c : candidates) {
+    if (std::system(("'" + c + "' -c \"import matplotlib\" >/dev/null 2>&1").c_str()) == 0) {
+      python = c;
+      break;
+    }
+    tried += (tried.empty() ? "" : ", ") + c;
+  }
+  if (python.empty())
+    throw Error("bhydro db plot needs " + tried + " with matplotlib (Debian: python3-matplotlib); 'import matplotlib' failed");
   fs::create_directories(o.plot_dir);
   const std::string json = (fs::path(o.plot_dir) / "database.json").string();
   saveMultiBodyDatabase(db, json);
-  const std::string cmd = o.python + " '" + script + "' '" + json + "' '" + o.plot_dir + "'";
+  const std::string cmd = "'" + python + "' '" + script + "' '" + json + "' '" + o.plot_dir + "'";
   const int rc = std::system(cmd.c_str());
   if (rc != 0) throw Error("bhydro db plot: '" + cmd + "' failed (exit status " + std::to_string(rc) + ")");
   return 0;
@@ -140,7 +156,7 @@ const bool registered = registerCommand(
        CLI::App* plt = app.add_subcommand("plot", "A, B, |X| and RAOs per dof as PNG (python3 + matplotlib)");
        plt->add_option("file", o->plot, "Database")->required();
        plt->add_option("--out", o->plot_dir, "Output directory")->required();
-       plt->add_option("--python", o->python, "Python interpreter (default python3)");
+       plt->add_option("--python", o->python, "Python interpreter (default: python3, else /usr/bin/python3)");
        addOverrides(plt, *o);
        return [o, inf, cnv] { return inf->parsed() ? info(*o) : cnv->parsed() ? convert(*o) : plot(*o); };
      }});
