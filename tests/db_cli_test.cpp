@@ -21,6 +21,7 @@ namespace {
 
 // A small heaving cylinder solved at three frequencies and two headings (coarse: seconds).
 MultiBodyDatabase solvedCylinder() {
+  CylinderSpec c;
   c.radius = 1.0;
   c.draft = 1.0;
   c.circumferential = 16;

@@ -476,12 +476,14 @@ void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) {
     f.writeDoubles(k + "/properties/dof_start", {1}, &start, "Degrees of freedom");
     f.writeDoubles(k + "/properties/dof_end", {1}, &end, "Degrees of freedom");
     const Eigen::Index o = static_cast<Eigen::Index>(6 * b);
+    // Body b's rows of the 6B x 6B matrices m[w], [6][6B][m.size()], each divided by scale[w].
     auto rows = [&](const std::vector<Eigen::MatrixXd>& m, const std::vector<double>& scale) {
-      std::vector<double> out(6 * n * nf);
+      const std::size_t count = m.size();
+      std::vector<double> out(6 * n * count);
       for (Eigen::Index i = 0; i < 6; ++i)
         for (std::size_t j = 0; j < n; ++j)
-          for (std::size_t w = 0; w < nf; ++w)
-            out[(i * n + j) * nf + w] = scale[w] == 0.0 ? 0.0 : m[w](o + i, static_cast<Eigen::Index>(j)) / scale[w];
+          for (std::size_t w = 0; w < count; ++w)
+            out[(i * n + j) * count + w] = scale[w] == 0.0 ? 0.0 : m[w](o + i, static_cast<Eigen::Index>(j)) / scale[w];
       return out;
     };
     std::vector<double> rw(nf);
