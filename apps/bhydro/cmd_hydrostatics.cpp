@@ -38,7 +38,8 @@ int run(const Options& o) {
   TriangleMesh mesh = loadMesh(o.mesh, &report, closed);
   for (const auto& w : report.warnings) std::cerr << "bhydro: warning: " << w << "\n";
   o.transform.apply(mesh);
-  warnAboutWaterplane(mesh, o.mass, o.density, "mesh '" + o.mesh + "'");
+  // With --mass the equilibrium is solved below, so only the placement is checked here.
+  warnAboutWaterplane(mesh, 0.0, o.density, "mesh '" + o.mesh + "'");
   const Vec3 cg = o.cg.empty() ? Vec3::Zero() : parseVec3(o.cg, "--cg");
   nlohmann::json out;
   if (o.mass != 0.0) {
