@@ -11,6 +11,7 @@
 #include "bhydro/bem_solver.h"
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "bhydro/limits.h"
 #include "bhydro/mesh.h"
 #include "cli_util.h"
 #include "command_registry.h"
@@ -53,8 +54,12 @@ std::vector<double> parseOmega(const std::string& text) {
     throw Error("--omega: expected W0:W1:N with numbers, got '" + text + "'");
   }
   if (n < 1) throw Error("--omega: the number of frequencies N must be at least 1, got " + parts[2]);
-  if (!(w0 > 0.0) || !std::isfinite(w0) || !std::isfinite(w1))
-    throw Error("--omega: frequencies must be positive, got W0 = " + parts[0]);
+  if (n > long(limits::kMaxFrequencies))
+    throw Error("--omega: N = " + parts[2] + " frequencies, more than the limit of " +
+                std::to_string(limits::kMaxFrequencies) + " (docs/cli.md, \"Limits\")");
+  if (!std::isfinite(w0)) throw Error("--omega: W0 = " + parts[0] + " is not a finite frequency");
+  if (!std::isfinite(w1)) throw Error("--omega: W1 = " + parts[1] + " is not a finite frequency");
+  if (!(w0 > 0.0)) throw Error("--omega: frequencies must be positive, got W0 = " + parts[0]);
   if (n > 1 && !(w1 > w0))
     throw Error("--omega: the frequency list must be increasing (W1 = " + parts[1] + " <= W0 = " + parts[0] + ")");
   std::vector<double> w(n);
@@ -84,6 +89,7 @@ int run(const Options& o) {
   if (o.symmetry != "auto" && o.symmetry != "none")
     throw Error("--symmetry must be 'auto' or 'none', got '" + o.symmetry + "'");
   bem::BemOptions b;
+  checkWaterOptions(o.density, o.gravity);
   b.density = o.density;
   b.gravity = o.gravity;
   if (o.depth == "inf" || o.depth == "infinite") {

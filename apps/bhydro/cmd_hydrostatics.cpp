@@ -1,4 +1,5 @@
 // bhydro hydrostatics MESH [--mass KG] [--cg X,Y,Z] [--json]
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 #include <nlohmann/json.hpp>
@@ -31,6 +32,7 @@ nlohmann::json matrixJson(const Mat6& m) {
 }
 
 int run(const Options& o) {
+  checkWaterOptions(o.density, o.gravity);
   MeshReport report;
   MeshValidationOptions closed;
   closed.require_closed = true;  // hydrostatics of an open hull would be silently wrong

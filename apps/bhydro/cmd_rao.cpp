@@ -1,6 +1,8 @@
 // bhydro rao SCENE.json (--kR LIST --length L | --omega LIST) [--steepness H/L] [--periods N] --out FILE.json
+#include <cmath>
 #include <fstream>
 #include <iostream>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "bhydro/error.h"
@@ -15,7 +17,7 @@ struct Options {
   std::string scene;
   std::string kr;
   std::string omega;
-  double length = 0.0;
+  double length = std::nan("");  // m; NaN: not given
   double steepness = 0.01;
   double amplitude = 0.0;
   int periods = 10;
@@ -45,7 +47,12 @@ int run(const Options& o) {
   RaoSettings s;
   if (o.kr.empty() == o.omega.empty()) throw Error("give exactly one of --kR (with --length) and --omega");
   if (!o.kr.empty()) {
-    if (!(o.length > 0.0)) throw Error("--kR needs --length L (m), the length that k is multiplied by");
+    if (std::isnan(o.length)) throw Error("--kR needs --length L (m), the length that k is multiplied by");
+    if (!(o.length > 0.0) || !std::isfinite(o.length)) {
+      std::ostringstream s;
+      s << "--length must be positive and finite (m), got " << o.length;
+      throw Error(s.str());
+    }
     for (double kr : parseList(o.kr, "--kR")) {
       if (!(kr > 0.0)) throw Error("--kR values must be positive");
       s.omega.push_back(dispersionOmega(kr / o.length, scene.water.depth, scene.water.gravity));

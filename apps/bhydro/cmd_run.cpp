@@ -9,6 +9,7 @@
 #include "bhydro/csv_recorder.h"
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
+#include "cli_util.h"
 #include "command_registry.h"
 
 namespace bhydro::cli {
@@ -17,8 +18,15 @@ namespace {
 struct Options {
   std::string scene;
   std::string out;
-  double duration = 0.0;
+  std::string duration;  // empty: the scene's
 };
+
+// --duration S: a number (inf, nan, negatives and absurd lengths are refused by checkRunLength).
+double parseDuration(const std::string& text) {
+  const std::optional<double> v = parseNumber(text);
+  if (!v) throw Error("--duration: '" + text + "' is not a number of seconds");
+  return *v;
+}
 
 struct BodySummary {
   Vec3 min = Vec3::Constant(1e300), max = Vec3::Constant(-1e300);
@@ -27,7 +35,12 @@ struct BodySummary {
 
 int run(const Options& o) {
   SceneDef scene = loadScene(o.scene);
-  if (o.duration > 0.0) scene.duration = o.duration;
+  if (!o.duration.empty()) {
+    // The override goes through the scene's own checks: the step limit and the output interval.
+    const double d = parseDuration(o.duration);
+    checkRunLength(scene, d, "--duration " + o.duration);
+    scene.duration = d;
+  }
   Simulation sim(scene);
   std::ofstream csv;
   if (!o.out.empty()) {
@@ -41,7 +54,16 @@ int run(const Options& o) {
   std::vector<BodySummary> summary(sim.hydro().bodies().size());
   const auto t0 = std::chrono::steady_clock::now();
   for (long i = 0; i < steps; ++i) {
-    sim.step();
+    try {
+      sim.step();
+    } catch (const Error&) {
+      // The rows written so far are kept: they show how the run went wrong.
+      if (csv.is_open()) {
+        csv.flush();
+        std::cerr << "bhydro: the time series up to t = " << sim.time() << " s is in " << o.out << "\n";
+      }
+      throw;
+    }
     for (std::size_t b = 0; b < summary.size(); ++b) {
       const auto& body = *sim.hydro().bodies()[b];
       const Vec3 p = body.state().pose.position;

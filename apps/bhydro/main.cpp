@@ -1,6 +1,7 @@
 // bhydro: the command line of bullet-hydro. Sub-commands live in cmd_*.cpp (docs/cli.md).
 #include <iostream>
 #include <map>
+#include <string>
 
 #include "bhydro/error.h"
 #include "command_registry.h"
@@ -26,6 +27,20 @@ int main(int argc, char** argv) {
   for (auto& command : bhydro::cli::registeredCommands()) {
     CLI::App* sub = app.add_subcommand(command.name, command.summary);
     runners[sub] = command.setup(*sub);
+  }
+  // A first word that is neither a command nor an option: name it (CLI11 would only say that
+  // a subcommand is required).
+  if (argc > 1 && argv[1][0] != '-') {
+    std::string known;
+    bool found = false;
+    for (const auto& command : bhydro::cli::registeredCommands()) {
+      found = found || command.name == argv[1];
+      known += (known.empty() ? "" : ", ") + command.name;
+    }
+    if (!found) {
+      std::cerr << "bhydro: error: unknown command '" << argv[1] << "' (commands: " << known << ")\n";
+      return 2;
+    }
   }
   try {
     app.parse(argc, argv);

@@ -34,7 +34,9 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   const SceneDef& scene = sim.scene();
   const double duration = o.duration > 0.0 ? o.duration : scene.duration;
   if (!(duration > 0.0)) throw Error("render duration must be positive");
-  if (!(o.start >= 0.0)) throw Error("render start time must be >= 0");
+  if (!(o.start >= 0.0) || !std::isfinite(o.start)) throw Error("render start time must be finite and >= 0");
+  // The physics runs start + duration seconds before the last frame: the scene's step limit.
+  checkRunLength(scene, o.start + duration, "--start + --duration", false);
 
   RenderDef look = scene.render;
   if (o.pressure_view) look.pressure_view = *o.pressure_view;

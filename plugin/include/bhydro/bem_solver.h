@@ -164,5 +164,8 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& opt
 
 // Validation of the options alone (frequencies, headings, depth), naming the offending value.
 void validateBemOptions(const BemOptions& options);
+// Refuses, before any allocation, a solve of more than limits::kMaxBemPanels panels, naming the
+// panel count and the memory its dense matrices would need.
+void checkPanelBudget(std::size_t panels);
 
 }  // namespace bhydro::bem

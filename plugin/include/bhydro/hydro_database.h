@@ -57,6 +57,14 @@ struct HydroDatabase {
   void validate() const;
 };
 
+// Passivity of the radiation damping: a body that radiates waves loses energy to them, so B(w)
+// is positive semi-definite at every frequency (Newman 1977, "Marine Hydrodynamics", sec. 6.18;
+// Perez & Fossen 2008 for the kernel's passivity). Throws bhydro::Error naming the database, the
+// degree of freedom and the frequencies where a diagonal B_ii(w) is negative (beyond 1e-3 of that
+// coefficient's largest magnitude, the panel solvers' noise); returns warnings naming the
+// frequencies where B(w), scaled by its diagonal, has an eigenvalue below -1e-3.
+std::vector<std::string> checkDampingPassivity(const HydroDatabase& db);
+
 // Re-expresses every coefficient about another point (mesh coordinates): with r = old - new,
 // velocities transform as V_old = T V_new, T = [I, -[r]x; 0, I], so matrices become T^T A T and
 // forces (F, M) become (F, M + r x F). Hydrostatic stiffness is left as is (it depends on the

@@ -72,6 +72,7 @@ class FloatingBody {
   Mat6 added_mass_body_ = Mat6::Zero();
   std::vector<std::unique_ptr<ForceModel>> models_;
   std::vector<std::pair<std::string, Wrench>> last_wrenches_;
+  double hull_radius_ = -1.0;  // m, farthest hull vertex from the CG (computed on first use)
 };
 
 struct FloatingBodyDef {
@@ -129,12 +130,26 @@ class HydroWorld {
   // The error raised inside a substep, if any (when stepping Bullet directly).
   const std::string& error() const { return error_; }
 
+  // Physics that refuses nonsense (docs/scene-format.md, "Runtime checks"): a substep whose
+  // force models accelerate a point of a body's hull beyond max_acceleration (the wrench and
+  // gravity, a + alpha x r at the hull point farthest from the CG), or a body moving faster
+  // than max_speed (CG speed plus spin times that radius), stops the run with an Error naming
+  // the body, the force component that contributes most and the time. 0 disables a check.
+  struct RuntimeLimits {
+    double max_acceleration = limits::kMaxAccelerationG * kDefaultGravity;  // m/s^2 (50 g)
+    double max_speed = limits::kMaxSpeed;                                   // m/s
+  };
+  void setRuntimeLimits(const RuntimeLimits& limits) { limits_ = limits; }
+  const RuntimeLimits& runtimeLimits() const { return limits_; }
+
  private:
   static void preTick(btDynamicsWorld* world, double dt);
   static void postTick(btDynamicsWorld* world, double dt);
   void applyForces(double dt);
   ForceContext contextFor(const FloatingBody& body, double dt) const;  // at the current time
   Wrench addedMassCorrection(const FloatingBody& body, const BodyState& state, const Wrench& forces) const;
+  // The runtime limits on one body's state and total wrench; sets error_ when one is exceeded.
+  void checkRuntimeLimits(const FloatingBody& body, const BodyState& state, const Wrench& total);
 
   btDiscreteDynamicsWorld* world_;
   WaveField waves_;
@@ -144,6 +159,7 @@ class HydroWorld {
   double time_ = 0.0;
   long substep_count_ = 0;
   std::string error_;
+  RuntimeLimits limits_;
   std::function<void(const HydroWorld&)> observer_;
 };
 

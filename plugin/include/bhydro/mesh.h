@@ -5,8 +5,10 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
+#include "bhydro/limits.h"
 #include "bhydro/types.h"
 
 namespace bhydro {
@@ -53,6 +55,11 @@ struct MeshValidationOptions {
   double degenerate_area_ratio = 1e-14;  // a triangle with area below ratio * diag^2 is degenerate
   bool require_closed = false;         // open mesh is an error (otherwise: reported)
   bool fix_orientation = true;         // flip a uniformly inverted closed mesh (with a warning)
+  // Triangles of the mesh at most (bhydro/limits.h): a larger file is refused right after reading.
+  std::size_t max_triangles = limits::kMaxMeshTriangles;
+  // With require_closed: triangles crossing each other (a self-intersecting hull counts volume
+  // and waterplane twice) are an error naming them.
+  bool check_self_intersection = true;
 };
 
 // Welds coincident vertices, drops degenerate triangles, finds open and non-manifold edges,
@@ -60,6 +67,11 @@ struct MeshValidationOptions {
 // (flipped with a warning if the whole closed mesh is inverted), rejects non-finite
 // coordinates. Throws bhydro::Error with the mesh name and the offending items.
 MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options = {});
+
+// Pairs (i, j), i < j, of triangles whose interiors cross (an edge of one passes through the
+// other), at most max_pairs of them; triangles sharing an edge or a vertex only touch there.
+// Found through a uniform grid over the bounding box: about linear in the triangle count.
+std::vector<std::pair<int, int>> findSelfIntersections(const TriangleMesh& mesh, std::size_t max_pairs = 8);
 
 // Loads any format assimp reads (OBJ, STL ascii/binary, PLY, glTF, ...), merges all its
 // meshes into one indexed mesh with welded vertices and validates it.

@@ -6,6 +6,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,7 +30,11 @@ struct MeshSourceDef {
   std::map<std::string, double> params;   // generator parameters
   std::string describe() const;
 };
+// The mesh of a source; a generator's parameters are checked first (known names, positive
+// values, resolutions within bhydro/limits.h), an Error naming the parameter otherwise.
 TriangleMesh buildMesh(const MeshSourceDef& source);
+// Every generator's parameter names.
+const std::map<std::string, std::set<std::string>>& generatorParameters();
 
 struct SpringDef {
   bool point_to_point = false;
@@ -184,6 +189,11 @@ struct SceneDef {
 // file and the field (e.g. "scene 'a.json': bodies[0].mass must be positive").
 SceneDef parseScene(const std::string& json_text, const std::string& source_name, const std::string& base_dir = ".");
 SceneDef loadScene(const std::string& path);
+// The run-length checks of a scene for a run of `duration` seconds (the scene's own, or a
+// `--duration` override; `what` names it in the message): finite and positive, at most
+// limits::kMaxSteps steps of dt, and (with_output_interval) output_interval finite and at most
+// the duration.
+void checkRunLength(const SceneDef& scene, double duration, const std::string& what, bool with_output_interval = true);
 WaveField makeWaveField(const SceneDef& scene);
 
 // A Bullet world built from a scene, with its HydroWorld.
@@ -220,6 +230,8 @@ class Simulation {
   const BodySceneDef& bodyDef(std::size_t i) const { return scene_.bodies[i]; }
 
  private:
+  // The dt check of bodies entering the water (after each step).
+  void checkWaterEntry();
   SceneDef scene_;
   std::unique_ptr<btDefaultCollisionConfiguration> config_;
   std::unique_ptr<btCollisionDispatcher> dispatcher_;

@@ -5,6 +5,7 @@
 #include <BulletCollision/CollisionShapes/btShapeHull.h>
 #include <Eigen/Dense>
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 
@@ -274,10 +275,53 @@ void HydroWorld::applyForces(double dt) {
       total += am;
       b->last_wrenches_.emplace_back("added_mass", am);
     }
+    checkRuntimeLimits(*b, c.state, total);
+    if (!error_.empty()) return;
     // Impulse of the wrench over the substep (see the header for why not applyCentralForce).
     b->body_->applyCentralImpulse(toBullet(total.force * dt));
     b->body_->applyTorqueImpulse(toBullet(total.moment * dt));
   }
+}
+
+void HydroWorld::checkRuntimeLimits(const FloatingBody& b, const BodyState& s, const Wrench& total) {
+  if (b.hull_radius_ < 0.0) {
+    double r = 0.0;
+    for (const auto& v : b.hull_.vertices) r = std::max(r, v.norm());
+    const_cast<FloatingBody&>(b).hull_radius_ = r;
+  }
+  const double r = b.hull_radius_;
+  const btMatrix3x3 inv = b.body_->getInvInertiaTensorWorld();
+  auto angular = [&](const Vec3& m) { return toEigen(inv * toBullet(m)); };
+  // The acceleration of the hull point farthest from the CG, bounded by |a| + |alpha| r.
+  auto pointAcceleration = [&](const Wrench& w, const Vec3& extra) {
+    return (w.force / b.mass_ + extra).norm() + angular(w.moment).norm() * r;
+  };
+  const Vec3 gravity = toEigen(world_->getGravity());
+  const double speed = s.linear_velocity.norm() + s.angular_velocity.norm() * r;
+  const double accel = pointAcceleration(total, gravity);
+  const bool too_fast = limits_.max_speed > 0.0 && speed > limits_.max_speed;
+  const bool too_hard = limits_.max_acceleration > 0.0 && accel > limits_.max_acceleration;
+  if (!too_fast && !too_hard) return;
+  std::string culprit = "none";
+  double largest = -1.0;
+  for (const auto& [name, w] : b.last_wrenches_) {
+    const double a = pointAcceleration(w, Vec3::Zero());
+    if (a > largest) {
+      largest = a;
+      culprit = name;
+    }
+  }
+  std::ostringstream m;
+  m << "body '" << b.name() << "' at t = " << time_ << " s: ";
+  if (too_fast)
+    m << "moves at " << speed << " m/s (CG and spin at the hull radius " << r << " m), beyond the limit of "
+      << limits_.max_speed << " m/s";
+  else
+    m << "its hull accelerates at " << accel << " m/s^2 (" << accel / kDefaultGravity << " g), beyond the limit of "
+      << limits_.max_acceleration / kDefaultGravity << " g";
+  m << "; the largest force component is '" << culprit << "' (" << largest
+    << " m/s^2 on the hull): the simulation is unstable or its input is not physical (dt, mass, inertia, CG, database)";
+  error_ = m.str();
 }
 
 }  // namespace bhydro

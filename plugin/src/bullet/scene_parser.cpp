@@ -1,12 +1,16 @@
 // Scene JSON parsing (docs/scene-format.md). Strict: unknown keys and wrong types are errors.
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <Eigen/Eigenvalues>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
 
 #include "bhydro/error.h"
+#include "bhydro/limits.h"
+#include "bhydro/waves.h"
 #include "bhydro/scene.h"
 
 namespace bhydro {
@@ -24,6 +28,7 @@ class Field {
   }
   const json& value() const { return value_; }
   const std::string& path() const { return path_; }
+  const std::string& source() const { return source_; }
 
   void requireObject() const {
     if (!value_.is_object()) fail("must be an object");
@@ -40,8 +45,14 @@ class Field {
     }
   }
   bool has(const char* key) const { return value_.is_object() && value_.contains(key); }
-  Field operator[](const char* key) const { return Field(value_.at(key), child(key), source_); }
-  Field at(std::size_t i) const { return Field(value_.at(i), path_ + "[" + std::to_string(i) + "]", source_); }
+  Field operator[](const char* key) const {
+    if (!has(key)) fail(std::string("needs \"") + key + "\"");
+    return Field(value_.at(key), child(key), source_);
+  }
+  Field at(std::size_t i) const {
+    if (!value_.is_array() || i >= value_.size()) fail("needs an element [" + std::to_string(i) + "]");
+    return Field(value_.at(i), path_ + "[" + std::to_string(i) + "]", source_);
+  }
 
   double number() const {
     if (!value_.is_number()) fail("must be a number");
@@ -81,6 +92,12 @@ class Field {
   Vec3 vec3() const {
     if (!value_.is_array() || value_.size() != 3) fail("must be an array of 3 numbers");
     return Vec3(at(0).number(), at(1).number(), at(2).number());
+  }
+  // A vector whose length must stay within `limit` (bhydro/limits.h), in `unit`.
+  Vec3 vec3Within(double limit, const char* unit) const {
+    const Vec3 v = vec3();
+    if (v.norm() > limit) fail("is " + num(v.norm()) + " " + unit + " long, beyond the limit of " + num(limit) + " " + unit);
+    return v;
   }
   std::array<float, 3> color() const {
     const Vec3 c = vec3();
@@ -130,15 +147,7 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
   if (!f.value().is_object()) f.fail("must be a mesh file path or a generator object {\"generator\": ...}");
   if (!f.has("generator")) f.fail("needs a \"generator\" key");
   m.generator = f["generator"].string();
-  static const std::map<std::string, std::set<std::string>> known = {
-      {"cylinder", {"radius", "draft", "freeboard", "circumferential", "side_submerged", "side_above", "bottom_rings",
-                    "deck_rings"}},
-      {"seed_cylinder_1", {"freeboard"}},
-      {"seed_cylinder_2", {"freeboard"}},
-      {"sphere", {"radius", "n_lat", "n_lon"}},
-      {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
-      {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
-  };
+  const auto& known = generatorParameters();
   const auto it = known.find(m.generator);
   if (it == known.end())
     f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
@@ -285,9 +294,9 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
   b.mesh = parseMeshSource(f["mesh"], base_dir);
   if (!f.has("mass")) f.fail("needs a \"mass\" (kg)");
   b.mass = f["mass"].positive();
-  if (f.has("position")) b.position = f["position"].vec3();
+  if (f.has("position")) b.position = f["position"].vec3Within(limits::kMaxCoordinate, "m");
   if (f.has("orientation_deg")) b.orientation_deg = f["orientation_deg"].vec3();
-  if (f.has("cg")) b.cg = f["cg"].vec3();
+  if (f.has("cg")) b.cg = f["cg"].vec3Within(limits::kMaxCoordinate, "m");
   if (f.has("gyration") && f.has("inertia")) f.fail("has both \"gyration\" and \"inertia\": give one");
   if (f.has("gyration")) {
     const Vec3 k = f["gyration"].vec3();
@@ -303,12 +312,17 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
     } else if (n == 3) {
       for (int i = 0; i < 3; ++i) b.inertia.row(i) = in.at(i).vec3().transpose();
       if ((b.inertia - b.inertia.transpose()).norm() > 1e-9 * b.inertia.norm()) in.fail("must be symmetric");
+      // Given explicitly, it is used as it is: never replaced by an estimate.
+      const Vec3 principal = Eigen::SelfAdjointEigenSolver<Mat3>(b.inertia).eigenvalues();
+      if (!(principal.minCoeff() > 0.0))
+        in.fail("must be positive definite (kg m^2), got principal moments " + std::to_string(principal.x()) + ", " +
+                std::to_string(principal.y()) + ", " + std::to_string(principal.z()));
     } else {
       in.fail("must be [Ixx, Iyy, Izz] or a 3x3 matrix (kg m^2)");
     }
   }
-  if (f.has("velocity")) b.velocity = f["velocity"].vec3();
-  if (f.has("angular_velocity")) b.angular_velocity = f["angular_velocity"].vec3();
+  if (f.has("velocity")) b.velocity = f["velocity"].vec3Within(limits::kMaxSpeed, "m/s");
+  if (f.has("angular_velocity")) b.angular_velocity = f["angular_velocity"].vec3Within(limits::kMaxAngularSpeed, "rad/s");
   if (f.has("forces")) b.forces = parseForces(f["forces"]);
   if (f.has("dofs")) {
     const Field d = f["dofs"];
@@ -369,7 +383,7 @@ StaticSceneDef parseStatic(const Field& f, const std::string& base_dir, std::siz
   } else if (s.shape != "plane") {
     f["shape"].fail("must be \"box\", \"cylinder\", \"plane\" or \"mesh\"");
   }
-  if (f.has("position")) s.position = f["position"].vec3();
+  if (f.has("position")) s.position = f["position"].vec3Within(limits::kMaxCoordinate, "m");
   if (f.has("orientation_deg")) s.orientation_deg = f["orientation_deg"].vec3();
   if (f.has("friction")) s.friction = f["friction"].nonNegative();
   if (f.has("restitution")) s.restitution = f["restitution"].nonNegative();
@@ -377,7 +391,29 @@ StaticSceneDef parseStatic(const Field& f, const std::string& base_dir, std::siz
   return s;
 }
 
-WavesDef parseWaves(const Field& f) {
+// A wave of height H and frequency omega: refused above the breaking steepness H / lambda = 1/7
+// (Michell 1893) and, in finite depth, above H / h = 0.78 (McCowan 1894); a warning above 1/10,
+// where the linear kinematics the force models use are stretched.
+void checkWaveHeight(const Field& f, const char* what, double height, double omega, const WaveFieldSettings& water) {
+  if (!(height > 0.0)) return;
+  const double k = solveDispersion(omega, water.depth, water.gravity);
+  const double steepness = height * k / (2.0 * kPi);
+  std::ostringstream s;
+  s << "has " << what << " " << height << " m on a wavelength of " << 2.0 * kPi / k << " m: steepness H/lambda = "
+    << steepness;
+  if (steepness > limits::kBreakingSteepness) f.fail(s.str() + ", beyond the breaking limit 1/7");
+  if (std::isfinite(water.depth) && height > 0.78 * water.depth) {
+    std::ostringstream d;
+    d << "has " << what << " " << height << " m in water " << water.depth
+      << " m deep, beyond the depth-limited breaking height 0.78 h";
+    f.fail(d.str());
+  }
+  if (steepness > limits::kWarnSteepness)
+    std::fprintf(stderr, "bhydro: warning: scene '%s': %s %s (steep: above 1/10, the linear wave kinematics are stretched)\n",
+                 f.source().c_str(), f.path().c_str(), s.str().c_str());
+}
+
+WavesDef parseWaves(const Field& f, const WaveFieldSettings& water) {
   WavesDef w;
   f.requireObject();
   if (!f.has("type")) f.fail("needs a \"type\" (calm, regular or irregular)");
@@ -399,6 +435,7 @@ WavesDef parseWaves(const Field& f) {
     if (f.has("heading_deg")) w.heading_deg = f["heading_deg"].number();
     if (f.has("phase_deg")) w.phase_deg = f["phase_deg"].number();
     if (f.has("ramp_s")) w.ramp_s = f["ramp_s"].nonNegative();
+    checkWaveHeight(f, "wave height 2 amplitude =", 2.0 * w.amplitude, w.omega, water);
   } else if (w.type == "irregular") {
     f.allowOnly({"type", "spectrum", "hs", "tp", "gamma", "components", "seed", "spreading", "heading_deg", "ramp_s",
                  "omega_min", "omega_max", "table_omega", "table_density", "above_water"});
@@ -417,6 +454,7 @@ WavesDef parseWaves(const Field& f) {
       sea.spectrum.hs = f["hs"].positive();
       sea.spectrum.tp = f["tp"].positive();
       if (f.has("gamma")) sea.spectrum.gamma = f["gamma"].positive();
+      checkWaveHeight(f, "significant height hs =", sea.spectrum.hs, 2.0 * kPi / sea.spectrum.tp, water);
     }
     if (f.has("components")) sea.components = f["components"].integer(1, 100000);
     if (f.has("seed")) sea.seed = static_cast<std::uint64_t>(f["seed"].integer(0, 2147483647));
@@ -482,11 +520,33 @@ RenderDef parseRender(const Field& f) {
 
 }  // namespace
 
-SceneDef parseScene(const std::string& text, const std::string& source, const std::string& base_dir) {
+void checkRunLength(const SceneDef& scene, double duration, const std::string& what, bool with_output_interval) {
+  std::ostringstream s;
+  s << "scene '" << scene.source << "': " << what << " ";
+  if (!std::isfinite(duration) || !(duration > 0.0)) {
+    s << "must be a positive, finite number of seconds, got " << duration;
+    throw Error(s.str());
+  }
+  const double steps = duration / scene.dt;
+  if (steps > limits::kMaxSteps) {
+    s << duration << " s needs " << steps << " steps of dt = " << scene.dt << " s, more than the limit of "
+      << limits::kMaxSteps << " steps";
+    throw Error(s.str());
+  }
+  if (with_output_interval && (!std::isfinite(scene.output_interval) || scene.output_interval > duration)) {
+    std::ostringstream o;
+    o << "scene '" << scene.source << "': output_interval " << scene.output_interval
+      << " s must be finite and at most the duration (" << duration << " s)";
+    throw Error(o.str());
+  }
+}
+
+static SceneDef parseSceneJson(const std::string& text, const std::string& source, const std::string& base_dir) {
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // Also out_of_range.406: a number beyond double's range (1e999).
     throw Error("scene '" + source + "' is not valid JSON: " + e.what());
   }
   SceneDef scene;
@@ -511,7 +571,7 @@ SceneDef parseScene(const std::string& text, const std::string& source, const st
   }
   scene.gravity = Vec3(0, 0, -scene.water.gravity);
   if (f.has("gravity")) scene.gravity = f["gravity"].vec3();
-  if (f.has("waves")) scene.waves = parseWaves(f["waves"]);
+  if (f.has("waves")) scene.waves = parseWaves(f["waves"], scene.water);
   if (f.has("current")) {
     const Field c = f["current"];
     c.allowOnly({"velocity"});
@@ -552,11 +612,22 @@ SceneDef parseScene(const std::string& text, const std::string& source, const st
         f["render"]["traces"].at(i)["body"].fail("names no body of the scene ('" + scene.render.traces[i].body + "')");
   }
   if (scene.dt > 1.0) f["dt"].fail("is larger than 1 s: the simulation would be meaningless");
-  if (scene.duration / scene.dt > 1e8) f["duration"].fail("needs more than 1e8 steps of dt");
+  checkRunLength(scene, scene.duration, "duration");
   return scene;
 }
 
+SceneDef parseScene(const std::string& text, const std::string& source, const std::string& base_dir) {
+  try {
+    return parseSceneJson(text, source, base_dir);
+  } catch (const json::exception& e) {
+    // Every field is read through Field, which names it; this only catches what slips past.
+    throw Error("scene '" + source + "': " + e.what());
+  }
+}
+
 SceneDef loadScene(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) throw Error("scene '" + path + "' is a directory, not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw Error("scene file '" + path + "' not found or not readable");
   std::stringstream text;

@@ -4,6 +4,8 @@
 #include <BulletCollision/CollisionShapes/btTriangleMesh.h>
 #include <cmath>
 #include <cstdio>
+#include <limits>
+#include <set>
 #include <sstream>
 
 #include "bhydro/bem_panel_velocities.h"
@@ -17,6 +19,7 @@
 #include "bhydro/state_space_fit.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
+#include "bhydro/limits.h"
 #include "bhydro/ikeda_roll_damping.h"
 #include "bhydro/mesh_generators.h"
 #include "bhydro/scene.h"
@@ -43,6 +46,76 @@ int iparam(const MeshSourceDef& m, const char* name, int fallback) {
 
 }  // namespace
 
+const std::map<std::string, std::set<std::string>>& generatorParameters() {
+  static const std::map<std::string, std::set<std::string>> known = {
+      {"cylinder", {"radius", "draft", "freeboard", "circumferential", "side_submerged", "side_above", "bottom_rings",
+                    "deck_rings"}},
+      {"seed_cylinder_1", {"freeboard"}},
+      {"seed_cylinder_2", {"freeboard"}},
+      {"sphere", {"radius", "n_lat", "n_lon"}},
+      {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
+      {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
+  };
+  return known;
+}
+
+namespace {
+
+// A generator's parameters: known names, positive finite values, resolutions (the counts) whole
+// numbers up to limits::kMaxGeneratorResolution and a triangle count up to
+// limits::kMaxMeshTriangles, all before any vertex is made.
+void checkGeneratorParameters(const MeshSourceDef& m) {
+  const auto& known = generatorParameters();
+  const auto it = known.find(m.generator);
+  if (it == known.end())
+    throw Error("unknown mesh generator '" + m.generator +
+                "' (known: cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
+  static const std::set<std::string> lengths = {"radius", "draft", "freeboard", "length", "beam"};
+  for (const auto& [key, value] : m.params) {
+    if (!it->second.count(key)) {
+      std::string list;
+      for (const auto& k : it->second) list += (list.empty() ? "" : ", ") + k;
+      throw Error("generator '" + m.generator + "' has no parameter '" + key + "' (its parameters: " + list + ")");
+    }
+    std::ostringstream v;
+    v << value;
+    if (!(value > 0.0) || !std::isfinite(value))
+      throw Error("generator '" + m.generator + "': " + key + " must be positive and finite, got " + v.str());
+    if (lengths.count(key)) {
+      if (value > limits::kMaxCoordinate)
+        throw Error("generator '" + m.generator + "': " + key + " = " + v.str() + " m is beyond the limit of 1e8 m");
+      continue;
+    }
+    if (value != std::floor(value) || value > limits::kMaxGeneratorResolution)
+      throw Error("generator '" + m.generator + "': " + key + " must be a whole number from 1 to " +
+                  std::to_string(limits::kMaxGeneratorResolution) + ", got " + v.str());
+  }
+  // Triangles the generator would make (two per quad of each surface grid, fans at the poles and caps).
+  const auto n = [&](const char* key, double fallback) {
+    const auto p = m.params.find(key);
+    return p == m.params.end() ? fallback : p->second;
+  };
+  double triangles = 0.0;
+  if (m.generator == "sphere") triangles = 2.0 * n("n_lat", 16) * n("n_lon", 32);
+  if (m.generator == "box")
+    triangles = 4.0 * (n("nx", 8) * n("ny", 6) + n("nx", 8) * n("nz", 4) + n("ny", 6) * n("nz", 4));
+  if (m.generator == "wigley") triangles = 4.0 * n("nx", 24) * (n("nz", 8) + 1.0);
+  if (m.generator == "cylinder") {
+    const CylinderSpec d;
+    triangles = 2.0 * n("circumferential", d.circumferential) *
+                (n("side_submerged", d.side_submerged) + n("side_above", d.side_above) +
+                 n("bottom_rings", d.bottom_rings) + n("deck_rings", d.deck_rings));
+  }
+  if (triangles > double(limits::kMaxMeshTriangles)) {
+    std::ostringstream s;
+    s << "generator '" << m.generator << "': these resolutions make about " << triangles
+      << " triangles, more than the limit of " << limits::kMaxMeshTriangles << " (docs/cli.md, \"Limits\")";
+    throw Error(s.str());
+  }
+}
+
+}  // namespace
+
 std::string MeshSourceDef::describe() const { return path.empty() ? "generator '" + generator + "'" : "'" + path + "'"; }
 
 TriangleMesh buildMesh(const MeshSourceDef& m) {
@@ -55,6 +128,7 @@ TriangleMesh buildMesh(const MeshSourceDef& m) {
     for (const auto& w : report.warnings) std::fprintf(stderr, "bhydro: warning: %s\n", w.c_str());
     return mesh;
   }
+  checkGeneratorParameters(m);
   if (m.generator == "seed_cylinder_1") return makeSeedCylinder1(param(m, "freeboard", 0.5));
   if (m.generator == "seed_cylinder_2") return makeSeedCylinder2(param(m, "freeboard", 2.0));
   if (m.generator == "cylinder") {
@@ -217,6 +291,8 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
              ? automaticDatabase(b, mesh, inertia, scene, waves, where, total_velocity ? &velocities : nullptr)
              : loadDatabase(b.database);
     db.validate();
+    for (const auto& w : checkDampingPassivity(db))
+      std::fprintf(stderr, "bhydro: warning: %s: %s\n", where.c_str(), w.c_str());
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
   }
@@ -316,9 +392,89 @@ Simulation::RollDampingReport ikedaRollDamping(const FloatingBody& fb, const Bod
   return report;
 }
 
+
+// Where a body starts: its CG within reach of its hull (a CG far outside it spins the body
+// at absurd rates), its keel above the sea bed, and a warning far from the origin.
+void checkBodyPlacement(const BodySceneDef& b, const TriangleMesh& mesh, const SceneDef& scene, const std::string& where) {
+  Vec3 lo, hi;
+  mesh.boundingBox(lo, hi);
+  const double size = (hi - lo).norm();
+  const double outside = (b.cg - b.cg.cwiseMax(lo).cwiseMin(hi)).norm();
+  if (outside > size) {
+    std::ostringstream s;
+    s << where << ": the cg (" << b.cg.x() << ", " << b.cg.y() << ", " << b.cg.z() << ") lies " << outside
+      << " m outside the hull's bounding box, farther than the hull's own size (" << size
+      << " m): the cg is in mesh coordinates";
+    throw Error(s.str());
+  }
+  if (outside > 0.0)
+    std::fprintf(stderr, "bhydro: warning: %s: the cg lies %g m outside the hull's bounding box\n", where.c_str(), outside);
+  if (std::isfinite(scene.water.depth)) {
+    const Pose pose{b.position, orientationFromDegrees(b.orientation_deg)};
+    double keel = std::numeric_limits<double>::infinity();
+    for (const auto& v : mesh.vertices) keel = std::min(keel, pose.toWorld(v).z());
+    if (keel < -scene.water.depth - 1e-9 * std::max(1.0, scene.water.depth)) {
+      std::ostringstream s;
+      s << where << ": its keel reaches z = " << keel << " m, below the sea bed at z = " << -scene.water.depth
+         << " m (water.depth " << scene.water.depth << " m)";
+      throw Error(s.str());
+    }
+  }
+  if (b.position.norm() > limits::kWarnCoordinate)
+    std::fprintf(stderr,
+                 "bhydro: warning: %s: its position is %g m from the origin: beyond %g m the renderer's single "
+                 "precision and the wave phases k x lose accuracy; move the scene's origin near the bodies\n",
+                 where.c_str(), b.position.norm(), limits::kWarnCoordinate);
+}
+
+// The step must resolve the body's fastest hydrostatic oscillations, heave (omega^2 = C33 / m)
+// and roll and pitch (omega^2 = C44 / I44, C55 / I55), from the waterplane it has now (at the
+// start, or as it enters the water): semi-implicit Euler is stable for omega dt < 2; ask for
+// omega dt <= 0.5 (a period of at least 4 pi steps, limits::kMinStepsPerNaturalPeriod).
+void checkNaturalPeriods(const FloatingBody& fb, const Pose& pose, double dt, const SceneDef& scene,
+                         const std::string& where, const std::string& when) {
+  TriangleMesh posed = fb.hull();
+  posed.transform(pose);
+  Hydrostatics h;
+  try {
+    h = computeHydrostatics(posed, pose.position, scene.water.density, scene.water.gravity);
+  } catch (const Error&) {
+    return;  // no immersed part: nothing to resolve
+  }
+  const Mat3 R = pose.orientation.normalized().toRotationMatrix();
+  const btVector3 inv = fb.rigidBody()->getInvInertiaDiagLocal();
+  const Vec3 i_body(inv.x() > 0 ? 1.0 / inv.x() : 0.0, inv.y() > 0 ? 1.0 / inv.y() : 0.0, inv.z() > 0 ? 1.0 / inv.z() : 0.0);
+  const Mat3 I = R * i_body.asDiagonal() * R.transpose();
+  const struct {
+    const char* name;
+    double stiffness, inertia;
+  } modes[3] = {{"heave", h.stiffness(2, 2), fb.mass()}, {"roll", h.stiffness(3, 3), I(0, 0)}, {"pitch", h.stiffness(4, 4), I(1, 1)}};
+  for (const auto& m : modes) {
+    if (!(m.stiffness > 0.0) || !(m.inertia > 0.0)) continue;
+    const double omega = std::sqrt(m.stiffness / m.inertia);
+    if (omega * dt > 2.0 * kPi / limits::kMinStepsPerNaturalPeriod) {
+      std::ostringstream s;
+      s << where << ": dt = " << dt << " s is unstable for this body (its " << m.name << " natural period is "
+        << 2.0 * kPi / omega << " s" << when << "); use dt <= " << 0.5 / omega << " s";
+      throw Error(s.str());
+    }
+  }
+}
+
 }  // namespace
 
 struct Simulation::Owned {
+  // Per body with Froude-Krylov forces: the dt check at water entry (checkNaturalPeriods). A body
+  // is "near the water" while its CG is within its hull radius plus the highest crest of z = 0;
+  // once its waterplane is seen there it is checked, and checked again after it leaves.
+  struct WaterEntry {
+    std::unique_ptr<WettedSurfaceIntegrator> integrator;  // null: no Froude-Krylov, no check
+    double reach = 0.0;                                   // m, hull radius + highest crest
+    bool checked = false;
+    double previous_z = 0.0;  // m, the CG's height after the previous step
+    std::string where;
+  };
+  std::vector<WaterEntry> water_entry;
   std::vector<std::unique_ptr<btCollisionShape>> shapes;
   std::vector<std::unique_ptr<btTriangleMesh>> triangle_meshes;
   std::vector<std::unique_ptr<btDefaultMotionState>> motion_states;
@@ -335,7 +491,6 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
   world_->setGravity(toBullet(scene_.gravity));
   hydro_ = std::make_unique<HydroWorld>(world_.get(), makeWaveField(scene_));
 
-  const double rho = scene_.water.density, g = scene_.water.gravity;
   for (const auto& b : scene_.bodies) {
     const std::string where = "scene '" + scene_.source + "': body '" + b.name + "'";
     TriangleMesh mesh;
@@ -344,6 +499,7 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     } catch (const Error& e) {
       throw Error(where + ": " + e.what());
     }
+    checkBodyPlacement(b, mesh, scene_, where);
     FloatingBodyDef def;
     def.name = b.name;
     def.mesh = mesh;
@@ -372,21 +528,24 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     if (b.linear_damping > 0.0 || b.angular_damping > 0.0)
       fb.rigidBody()->setDamping(b.linear_damping, b.angular_damping);
 
-    // A step that resolves the fastest hydrostatic oscillation: heave, omega^2 = rho g Awp / m
-    // at the initial pose. Semi-implicit Euler is stable for omega dt < 2; ask for omega dt <= 0.5.
+    // A step that resolves the fastest hydrostatic oscillations at the initial pose; bodies not
+    // yet in the water are checked as they enter it (Simulation::step).
+    Owned::WaterEntry entry;
+    entry.where = where;
     if (b.forces.froude_krylov) {
-      WettedSurfaceIntegrator integrator(fb.hull());
-      const auto I = integrator.calmWaterIntegrals(fb.state().pose);
-      if (I.waterplane_area > 0.0) {
-        const double omega_heave = std::sqrt(rho * g * I.waterplane_area / b.mass);
-        if (omega_heave * scene_.dt > 0.5) {
-          std::ostringstream s;
-          s << where << ": dt = " << scene_.dt << " s is unstable for this body (its heave natural period is "
-            << 2.0 * kPi / omega_heave << " s); use dt <= " << 0.5 / omega_heave << " s";
-          throw Error(s.str());
-        }
+      entry.integrator = std::make_unique<WettedSurfaceIntegrator>(fb.hull());
+      double radius = 0.0;
+      for (const auto& v : fb.hull().vertices) radius = std::max(radius, v.norm());
+      double crest = 0.0;
+      for (const auto& c : hydro_->waves().components()) crest += c.amplitude;
+      entry.reach = radius + crest;
+      entry.previous_z = fb.state().pose.position.z();
+      if (entry.integrator->calmWaterIntegrals(fb.state().pose).waterplane_area > 0.0) {
+        checkNaturalPeriods(fb, fb.state().pose, scene_.dt, scene_, where, "");
+        entry.checked = true;
       }
     }
+    owned_->water_entry.push_back(std::move(entry));
     {
       const auto& d = b.free_dofs;
       fb.rigidBody()->setLinearFactor(btVector3(d[0], d[1], d[2]));
@@ -473,6 +632,35 @@ Simulation::~Simulation() {
   hydro_.reset();
 }
 
-void Simulation::step() { hydro_->step(scene_.dt, 1); }
+void Simulation::step() {
+  hydro_->step(scene_.dt, 1);
+  checkWaterEntry();
+}
+
+void Simulation::checkWaterEntry() {
+  const auto& bodies = hydro_->bodies();
+  for (std::size_t i = 0; i < bodies.size() && i < owned_->water_entry.size(); ++i) {
+    auto& e = owned_->water_entry[i];
+    if (!e.integrator) continue;
+    Pose pose = bodies[i]->state().pose;
+    const double z = pose.position.z();
+    // A large step may carry the body through the surface between two steps: then it is
+    // checked with its CG on the calm waterline, the waterplane it passed through.
+    const bool near = std::abs(z) <= e.reach;
+    const bool crossed = (e.previous_z > e.reach && z < -e.reach) || (e.previous_z < -e.reach && z > e.reach);
+    e.previous_z = z;
+    if (!near && !crossed) {
+      e.checked = false;  // clear of the water: check again when it comes back
+      continue;
+    }
+    if (e.checked) continue;
+    if (!near) pose.position.z() = 0.0;
+    if (!(e.integrator->calmWaterIntegrals(pose).waterplane_area > 0.0)) continue;
+    std::ostringstream when;
+    when << " as it enters the water at t = " << hydro_->time() << " s";
+    checkNaturalPeriods(*bodies[i], pose, scene_.dt, scene_, e.where, when.str());
+    e.checked = near;
+  }
+}
 
 }  // namespace bhydro

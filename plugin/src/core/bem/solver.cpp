@@ -18,6 +18,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -28,6 +29,7 @@
 #include "bhydro/bem_near_field_drift.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
+#include "bhydro/limits.h"
 #include "bhydro/waves.h"
 #include "bhydro/wetted_surface.h"
 #include "dense_lu.h"
@@ -320,6 +322,18 @@ std::vector<Vec3> lidPoints(const std::vector<WaterlineSegment>& waterline, doub
   return pts;
 }
 
+void checkPanelBudget(std::size_t panels) {
+  // Dense N x N complex influence matrices: refused before they are allocated (bhydro/limits.h).
+  if (panels <= limits::kMaxBemPanels) return;
+  const double gb = limits::kBemBytesPerPanelSquared * double(panels) * double(panels) / 1e9;
+  const double gb_limit = limits::kBemBytesPerPanelSquared * double(limits::kMaxBemPanels) * double(limits::kMaxBemPanels) / 1e9;
+  std::ostringstream os;
+  os << std::setprecision(3) << "bem: " << panels << " immersed panels would need about " << gb
+     << " GB for the dense influence matrices; the limit is " << limits::kMaxBemPanels << " panels (" << gb_limit
+     << " GB): coarsen the mesh (docs/cli.md, \"Limits\")";
+  throw Error(os.str());
+}
+
 void validateBemOptions(const BemOptions& o) {
   if (!(o.depth == kInfiniteDepth) && !(o.depth > 0.0 && std::isfinite(o.depth))) {
     std::ostringstream os;
@@ -327,6 +341,9 @@ void validateBemOptions(const BemOptions& o) {
     throw Error(os.str());
   }
   if (o.omega.empty()) throw Error("bem: the frequency list is empty");
+  if (o.omega.size() > limits::kMaxFrequencies)
+    throw Error("bem: " + std::to_string(o.omega.size()) + " frequencies, more than the limit of " +
+                std::to_string(limits::kMaxFrequencies));
   for (std::size_t i = 0; i < o.omega.size(); ++i) {
     if (!(o.omega[i] > 0.0) || !std::isfinite(o.omega[i])) {
       std::ostringstream os;
@@ -349,6 +366,7 @@ void validateBemOptions(const BemOptions& o) {
 
 BemSolver::BemSolver(PanelMesh panels, const BemOptions& options) : panels_(std::move(panels)), options_(options) {
   const std::size_t n = panels_.count();
+  checkPanelBudget(n);
   if (!(options_.depth == kInfiniteDepth) && !(options_.depth > 0.0 && std::isfinite(options_.depth))) {
     std::ostringstream os;
     os << "bem: water depth " << options_.depth << " m must be positive and finite, or infinite";

@@ -204,6 +204,9 @@ HydroDatabase databaseFromJsonString(const std::string& text, const std::string&
   json j;
   try {
     j = json::parse(text);
+  } catch (const json::out_of_range& e) {
+    // A number beyond double's range (1e999) is out_of_range.406, not a syntax error.
+    throw Error("hydrodynamic database '" + source + "': " + e.what());
   } catch (const json::parse_error& e) {
     // Byte offset to line number for the message.
     std::size_t line = 1;

@@ -130,8 +130,21 @@ Equilibrium solveEquilibrium(const TriangleMesh& mesh, const Vec3& cg, double ma
   }
   if (!(r.norm() < 1e-8)) {
     std::ostringstream s;
-    s << "mesh '" << mesh.name << "': no hydrostatic equilibrium found for mass " << mass
-      << " kg (residual " << r.norm() << ")";
+    s << "mesh '" << mesh.name << "': no hydrostatic equilibrium found for mass " << mass << " kg (residual "
+      << r.norm() << ")";
+    // Say why when the start explains it: a hull wholly under water that is lighter than the
+    // water it displaces rises (no waterplane to find a floating position from), one wholly
+    // above the water falls.
+    Pose start;
+    start.position = cg;
+    const double displaced = rho * integrator.calmWaterIntegrals(start).volume;
+    if (displaced >= rho * total_volume * (1.0 - 1e-9))
+      s << ": the hull is wholly under water here and lighter than the water it displaces (its buoyancy when "
+           "fully submerged exceeds its weight by "
+        << (displaced - mass) * g << " N, " << displaced - mass
+        << " kg): it would rise to the surface; give the mesh with the calm waterline z = 0 crossing it";
+    else if (displaced <= 0.0)
+      s << ": the hull is wholly above the water here; give the mesh with the calm waterline z = 0 crossing it";
     throw Error(s.str());
   }
   eq.heave = q[0];

@@ -5,16 +5,75 @@
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <sstream>
+#include <vector>
 
 #include "bhydro/error.h"
 #include "bhydro/mesh.h"
 
 namespace bhydro {
+namespace {
+
+// A PLY header states its element counts (Turk 1994, "The PLY polygon file format"); assimp
+// allocates them before reading, so a header claiming 2^31 vertices in a small file would
+// exhaust memory. Each element needs at least one byte per property in binary and two
+// ("0 ") in ASCII: counts whose minimum size exceeds the file are refused here.
+void checkPlyHeaderAgainstFileSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
+  bool ascii = false;
+  struct Element {
+    std::string name;
+    double count = 0.0;
+    int properties = 0;
+  };
+  std::vector<Element> elements;
+  while (std::getline(in, line)) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "end_header") break;
+    if (word == "format") {
+      std::string f;
+      words >> f;
+      ascii = f == "ascii";
+    } else if (word == "element") {
+      Element e;
+      words >> e.name >> e.count;
+      if (!words || !(e.count >= 0.0))
+        throw Error("mesh file '" + path + "': PLY header line '" + line + "' has no valid element count");
+      elements.push_back(e);
+    } else if (word == "property" && !elements.empty()) {
+      ++elements.back().properties;
+    }
+  }
+  if (!in) throw Error("mesh file '" + path + "': PLY header has no end_header line");
+  const double header_end = double(in.tellg());
+  std::error_code ec;
+  const double body = double(std::filesystem::file_size(path, ec)) - header_end;
+  double needed = 0.0;
+  for (const auto& e : elements) {
+    const double least = e.count * std::max(1, e.properties) * (ascii ? 2.0 : 1.0);
+    needed += least;
+    if (needed > body) {
+      std::ostringstream s;
+      s << "mesh file '" << path << "': its PLY header claims " << std::setprecision(12) << e.count << " "
+        << e.name << " element(s), which need at least " << least << " bytes, but the file holds only " << body
+        << " bytes after the header";
+      throw Error(s.str());
+    }
+  }
+}
+
+}  // namespace
 
 TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshValidationOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw Error("mesh file '" + path + "' not found");
   if (std::filesystem::is_directory(path, ec)) throw Error("mesh file '" + path + "' is a directory");
+  checkPlyHeaderAgainstFileSize(path);
   Assimp::Importer importer;
   // Node transforms are baked in; no welding here (validateMesh welds with our tolerance).
   const aiScene* scene = importer.ReadFile(
@@ -23,6 +82,14 @@ TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshVal
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no triangle mesh in the file";
     throw Error("mesh file '" + path + "' could not be read as a mesh: " + why);
+  }
+  std::size_t faces = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
+  if (faces > options.max_triangles) {
+    std::ostringstream s;
+    s << "mesh file '" << path << "' has " << faces << " faces, more than the limit of " << options.max_triangles
+      << " triangles (docs/cli.md, \"Limits\")";
+    throw Error(s.str());
   }
   TriangleMesh mesh;
   mesh.name = path;

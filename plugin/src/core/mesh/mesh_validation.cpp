@@ -52,6 +52,44 @@ std::size_t weldVertices(TriangleMesh& mesh, double tol) {
   return merged;
 }
 
+void checkTriangleCount(const TriangleMesh& mesh, const MeshValidationOptions& options) {
+  if (mesh.triangles.size() <= options.max_triangles) return;
+  std::ostringstream s;
+  s << describe(mesh) << " has " << mesh.triangles.size() << " triangles, more than the limit of "
+    << options.max_triangles << " (docs/cli.md, \"Limits\")";
+  throw Error(s.str());
+}
+
+// The same three vertices twice (in either orientation): a face pasted twice, which the edge
+// count alone would only report as non-manifold edges.
+void checkDuplicateFaces(const TriangleMesh& mesh, const MeshValidationOptions& options, MeshReport& report) {
+  std::map<std::array<int, 3>, int> first;
+  std::vector<std::pair<int, int>> duplicates;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    std::array<int, 3> key = mesh.triangles[i];
+    std::sort(key.begin(), key.end());
+    const auto [it, inserted] = first.emplace(key, static_cast<int>(i));
+    if (!inserted) duplicates.emplace_back(it->second, static_cast<int>(i));
+  }
+  if (duplicates.empty()) return;
+  std::ostringstream s;
+  s << describe(mesh) << ": " << duplicates.size() << " duplicate face(s) (the same three vertices twice), e.g. triangles";
+  for (std::size_t i = 0; i < std::min<std::size_t>(duplicates.size(), 6); ++i)
+    s << " (" << duplicates[i].first << ", " << duplicates[i].second << ")";
+  if (options.require_closed) throw Error(s.str());
+  report.warnings.push_back(s.str());
+}
+
+void checkSelfIntersections(const TriangleMesh& mesh) {
+  const auto pairs = findSelfIntersections(mesh, 6);
+  if (pairs.empty()) return;
+  std::ostringstream s;
+  s << describe(mesh) << " intersects itself (its volume and waterplane would count twice): triangles";
+  for (const auto& [i, j] : pairs) s << " (" << i << ", " << j << ")";
+  s << (pairs.size() >= 6 ? " and more" : "") << " cross each other";
+  throw Error(s.str());
+}
+
 struct EdgeUse {
   int triangle;
   bool forward;  // traversed a -> b with a < b
@@ -62,6 +100,7 @@ struct EdgeUse {
 MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options) {
   MeshReport report;
   if (mesh.triangles.empty()) throw Error(describe(mesh) + " has no triangles");
+  checkTriangleCount(mesh, options);
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite()) {
       std::ostringstream s;
@@ -107,6 +146,8 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
   mesh.triangles = std::move(kept);
   if (mesh.triangles.empty()) throw Error(describe(mesh) + " has only degenerate triangles");
 
+  checkDuplicateFaces(mesh, options, report);
+
   // Edge topology.
   std::map<std::pair<int, int>, std::vector<EdgeUse>> edges;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
@@ -136,11 +177,14 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
   if (!report.non_manifold_edges.empty()) {
     std::ostringstream s;
     s << describe(mesh) << ": " << report.non_manifold_edges.size()
-      << " non-manifold edge(s) shared by more than two triangles, e.g. vertices "
-      << report.non_manifold_edges[0].a << "-" << report.non_manifold_edges[0].b;
+      << " non-manifold edge(s) shared by more than two triangles, e.g. vertices";
+    for (std::size_t i = 0; i < std::min<std::size_t>(report.non_manifold_edges.size(), 6); ++i)
+      s << " " << report.non_manifold_edges[i].a << "-" << report.non_manifold_edges[i].b;
+    // A hull whose edges bound three or more faces encloses no single volume.
+    if (options.require_closed) throw Error(s.str() + ": not a closed hull");
     report.warnings.push_back(s.str());
   }
-  if (!report.closed) {
+  if (!report.open_edges.empty()) {
     std::ostringstream s;
     s << describe(mesh) << " is open: " << report.open_edges.size() << " boundary edge(s), e.g. vertices";
     for (std::size_t i = 0; i < std::min<std::size_t>(report.open_edges.size(), 6); ++i)
@@ -148,6 +192,8 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
     if (options.require_closed) throw Error(s.str());
     report.warnings.push_back(s.str() + " (buoyancy is exact only for closed meshes)");
   }
+
+  if (options.require_closed && options.check_self_intersection) checkSelfIntersections(mesh);
 
   // Outward orientation: the enclosed volume, taken about the vertex centroid so that it also
   // means something for a hull left open above the waterline, must be positive.
