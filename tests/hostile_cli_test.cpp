@@ -53,10 +53,10 @@ TEST(HostileCliTest, WorkWithoutBoundsIsRefusedBeforeItStarts) {
   const std::string box = boxObj(dir, "box.obj");
   expectFails(runCli("bem " + box + " --cg 0,0,0 --omega 1:2:100000000 --out " + dir + "/d.json --quiet"),
               {"--omega", "100000000 frequencies", "limit of 10000"});
-  expectFails(runCli("run " + scene(dir, "") + " --duration 1e12"), {"--duration 1e12", "steps", "limit of 1e+08"});
-  expectFails(runCli("run " + scene(dir, "") + " --duration inf"), {"--duration inf", "finite"});
-  expectFails(runCli("run " + scene(dir, "") + " --duration 1e30"), {"--duration 1e30", "steps"});
-  expectFails(runCli("run " + scene(dir, "") + " --duration -5"), {"--duration -5", "positive"});
+  expectFails(runCli("run " + scene(dir, "") + " --duration 1e12"), {"--duration 1e+12 s", "steps", "limit of 1e+08"});
+  expectFails(runCli("run " + scene(dir, "") + " --duration inf"), {"--duration", "finite", "got inf"});
+  expectFails(runCli("run " + scene(dir, "") + " --duration 1e30"), {"--duration 1e+30 s", "steps"});
+  expectFails(runCli("run " + scene(dir, "") + " --duration -5"), {"--duration", "positive", "got -5"});
   expectFails(runCli("run " + scene(dir, "") + " --duration soon"), {"--duration", "'soon' is not a number"});
   // A sphere of 30000 triangles has 15000 immersed panels: refused with the memory they need.
   ASSERT_EQ(runCli("mesh generate sphere --set n_lat=150 --set n_lon=100 --out " + dir + "/fine.obj").exit_code, 0);
@@ -173,8 +173,8 @@ TEST(HostileCliTest, MessagesNameWhatIsWrong) {
   expectFails(runCli("run " + scene(dir, "", R"(, "current": {})")), {"s.json", "current needs \"velocity\""});
   expectFails(runCli("run " + scene(dir, "", R"(, "wind": {})")), {"s.json", "wind needs \"velocity\""});
   expectFails(runCli("run " + scene(dir, "", R"(, "output_interval": 1e999)")), {"s.json", "number overflow"});
-  const std::string box = boxObj(dir, "box.obj");
-  expectFails(runCli("bem " + box + " --cg 0,0,0 --omega 1:inf:3 --out " + dir + "/d.json --quiet"),
+  const std::string hull = boxObj(dir, "box.obj");
+  expectFails(runCli("bem " + hull + " --cg 0,0,0 --omega 1:inf:3 --out " + dir + "/d.json --quiet"),
               {"W1 = inf is not a finite frequency"});
   expectFails(runCli("rao " + scene(dir, "") + " --kR 1 --out " + dir + "/r.json"), {"--kR needs --length"});
   expectFails(runCli("rao " + scene(dir, "") + " --kR 1 --length 0 --out " + dir + "/r.json"),

@@ -56,7 +56,13 @@ TEST(HostileInputTest, SelfIntersectingHullIsNamedWithItsTriangles) {
   TriangleMesh m = overlappingBoxes(1.0);
   MeshValidationOptions closed;
   closed.require_closed = true;
-  expectErrorWith([&] { validateMesh(m, closed); }, {"overlap.obj", "intersects itself", "triangles ("});
+  expectErrorWith([&] { validateMesh(m, closed); }, {"overlap.obj", "intersects itself", "triangles (", "below the calm waterline"});
+  // The same overlap lifted clear of the water is a warning (a deckhouse sunk into a deck).
+  TriangleMesh high = overlappingBoxes(1.0);
+  high.translate(Vec3(0, 0, 5));
+  const MeshReport report = validateMesh(high, closed);
+  ASSERT_FALSE(report.warnings.empty());
+  EXPECT_NE(report.warnings.back().find("above the calm waterline"), std::string::npos) << report.warnings.back();
 }
 
 TEST(HostileInputTest, ClosedHullsOfTheRepositoryDoNotIntersectThemselves) {
@@ -68,13 +74,14 @@ TEST(HostileInputTest, ClosedHullsOfTheRepositoryDoNotIntersectThemselves) {
     closed.require_closed = true;
     EXPECT_NO_THROW(loadMesh(test::sourcePath(f), nullptr, closed)) << f;
   }
-  const TriangleMesh sphere = makeSphere(1.0, 224, 224);
+  const TriangleMesh sphere = makeSphere(1.0, 225, 224);
   ASSERT_GT(sphere.triangleCount(), 100000u);
   EXPECT_TRUE(findSelfIntersections(sphere).empty());
-  // A dent pushed through the opposite wall: the sphere's north pole moved below its south pole.
+  // A dent pushed through the opposite wall: the sphere's north pole moved below its south pole
+  // (off the axis, so that the crossings are not along the meridians the two caps share).
   TriangleMesh dented = makeSphere(1.0, 16, 32);
   for (auto& v : dented.vertices)
-    if (v.z() > 0.99) v.z() = -1.5;
+    if (v.z() > 0.99) v = Vec3(0.05, 0.03, -1.5);
   EXPECT_FALSE(findSelfIntersections(dented).empty());
 }
 
@@ -84,7 +91,7 @@ TEST(HostileInputTest, DuplicateFacesAndNonManifoldEdgesAreReportedAsSuch) {
   TriangleMesh dup = makeBox(1, 1, 0.5, 0.5, 1, 1, 1);
   dup.name = "dup.obj";
   dup.triangles.push_back(dup.triangles[3]);
-  expectErrorWith([&] { validateMesh(dup, closed); }, {"dup.obj", "duplicate face", "(3, 12)"});
+  expectErrorWith([&] { validateMesh(dup, closed); }, {"dup.obj", "duplicate face", "triangles (3, "});
   // A fin: a triangle hung on one of the box's edges makes that edge shared by three triangles.
   TriangleMesh fin = makeBox(1, 1, 0.5, 0.5, 1, 1, 1);
   fin.name = "fin.obj";

@@ -38,7 +38,7 @@ int run(const Options& o) {
   if (!o.duration.empty()) {
     // The override goes through the scene's own checks: the step limit and the output interval.
     const double d = parseDuration(o.duration);
-    checkRunLength(scene, d, "--duration " + o.duration);
+    checkRunLength(scene, d, "--duration");
     scene.duration = d;
   }
   Simulation sim(scene);
@@ -60,7 +60,7 @@ int run(const Options& o) {
       // The rows written so far are kept: they show how the run went wrong.
       if (csv.is_open()) {
         csv.flush();
-        std::cerr << "bhydro: the time series up to t = " << sim.time() << " s is in " << o.out << "\n";
+        std::cerr << "bhydro: the time series written so far is kept in " << o.out << "\n";
       }
       throw;
     }

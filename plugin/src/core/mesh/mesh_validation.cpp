@@ -80,14 +80,28 @@ void checkDuplicateFaces(const TriangleMesh& mesh, const MeshValidationOptions& 
   report.warnings.push_back(s.str());
 }
 
-void checkSelfIntersections(const TriangleMesh& mesh) {
-  const auto pairs = findSelfIntersections(mesh, 6);
+// Crossings below the calm waterline z = 0 count volume and waterplane twice at rest: an error.
+// Above it (a deckhouse sunk into the deck) they matter only when the hull heels or heaves that
+// far: a warning.
+void checkSelfIntersections(const TriangleMesh& mesh, MeshReport& report) {
+  const auto pairs = findSelfIntersections(mesh, 256);
   if (pairs.empty()) return;
+  auto lowest = [&](int t) {
+    double z = mesh.vertices[std::size_t(mesh.triangles[std::size_t(t)][0])].z();
+    for (int v : mesh.triangles[std::size_t(t)]) z = std::min(z, mesh.vertices[std::size_t(v)].z());
+    return z;
+  };
+  std::vector<std::pair<int, int>> below;
+  for (const auto& p : pairs)
+    if (std::min(lowest(p.first), lowest(p.second)) < 0.0) below.push_back(p);
+  const auto& named = below.empty() ? pairs : below;
   std::ostringstream s;
-  s << describe(mesh) << " intersects itself (its volume and waterplane would count twice): triangles";
-  for (const auto& [i, j] : pairs) s << " (" << i << ", " << j << ")";
-  s << (pairs.size() >= 6 ? " and more" : "") << " cross each other";
-  throw Error(s.str());
+  s << describe(mesh) << " intersects itself: triangles";
+  for (std::size_t i = 0; i < std::min<std::size_t>(named.size(), 6); ++i)
+    s << " (" << named[i].first << ", " << named[i].second << ")";
+  s << (named.size() > 6 ? " and more" : "") << " cross each other";
+  if (!below.empty()) throw Error(s.str() + " below the calm waterline (its volume and waterplane would count twice)");
+  report.warnings.push_back(s.str() + ", all above the calm waterline (the overlap counts twice if it is immersed)");
 }
 
 struct EdgeUse {
@@ -193,7 +207,7 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
     report.warnings.push_back(s.str() + " (buoyancy is exact only for closed meshes)");
   }
 
-  if (options.require_closed && options.check_self_intersection) checkSelfIntersections(mesh);
+  if (options.require_closed && options.check_self_intersection) checkSelfIntersections(mesh, report);
 
   // Outward orientation: the enclosed volume, taken about the vertex centroid so that it also
   // means something for a hull left open above the waterline, must be positive.
