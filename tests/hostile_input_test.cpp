@@ -146,6 +146,12 @@ TEST(HostileInputTest, NegativeOrIndefiniteDampingIsRefusedOrWarnedWithTheFreque
   expectErrorWith([] { checkDampingPassivity(dampingDatabase(-1.0, 0.0)); },
                   {"neg.json", "heave", "B33", "negative", "0.5, 1, 1.5, 2"});
   EXPECT_TRUE(checkDampingPassivity(dampingDatabase(1.0, 0.0)).empty());
+  // Negative at one frequency only, its integral positive: a warning with that frequency.
+  HydroDatabase local = dampingDatabase(1.0, 0.0);
+  local.damping[2](2, 2) = -20.0;
+  const auto noise = checkDampingPassivity(local);
+  ASSERT_FALSE(noise.empty());
+  EXPECT_NE(noise[0].find("B33 is negative (-20 at omega = 1.5 rad/s)"), std::string::npos) << noise[0];
   // B35 = 500 with B33 and B55 of order 100: |B35| > sqrt(B33 B55), not semi-definite.
   const auto warnings = checkDampingPassivity(dampingDatabase(1.0, 500.0));
   ASSERT_EQ(warnings.size(), 1u);

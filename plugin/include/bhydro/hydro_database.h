@@ -59,10 +59,11 @@ struct HydroDatabase {
 
 // Passivity of the radiation damping: a body that radiates waves loses energy to them, so B(w)
 // is positive semi-definite at every frequency (Newman 1977, "Marine Hydrodynamics", sec. 6.18;
-// Perez & Fossen 2008 for the kernel's passivity). Throws bhydro::Error naming the database, the
-// degree of freedom and the frequencies where a diagonal B_ii(w) is negative (beyond 1e-3 of that
-// coefficient's largest magnitude, the panel solvers' noise); returns warnings naming the
-// frequencies where B(w), scaled by its diagonal, has an eigenvalue below -1e-3.
+// Perez & Fossen 2008 for the kernel's passivity). A diagonal B_ii(w) negative (beyond 1e-3 of
+// that coefficient's largest magnitude) is an Error naming the database, the degree of freedom
+// and the frequencies when its kernel K_ii(0) = (2/pi) int B_ii dw is negative too, a warning
+// otherwise (local noise of a panel solver); a further warning names the frequencies where B(w),
+// scaled by its diagonal, has an eigenvalue below -1e-3 (a kernel that is not passive).
 std::vector<std::string> checkDampingPassivity(const HydroDatabase& db);
 
 // Re-expresses every coefficient about another point (mesh coordinates): with r = old - new,

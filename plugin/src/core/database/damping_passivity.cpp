@@ -34,12 +34,23 @@ std::vector<std::string> checkDampingPassivity(const HydroDatabase& db) {
     for (std::size_t w = 0; w < n; ++w)
       if (db.damping[w](i, i) < -kRelativeTolerance * scale[i]) negative.push_back(w);
     if (negative.empty()) continue;
+    // The kernel at t = 0, K_ii(0) = (2/pi) int B_ii dw (Cummins 1962; trapezoidal rule over
+    // the table): negative, the memory term feeds energy into the motion overall (an error);
+    // positive, the negative values are local (a panel solver's noise near an irregular
+    // frequency, say), a warning.
+    double kernel0 = 0.0;
+    for (std::size_t w = 1; w < n; ++w)
+      kernel0 += (2.0 / kPi) * 0.5 * (db.damping[w](i, i) + db.damping[w - 1](i, i)) * (db.omega[w] - db.omega[w - 1]);
     std::ostringstream s;
     s << "database '" << db.source << "': the " << kDofNames[i] << " radiation damping B" << i + 1 << i + 1
       << " is negative (" << db.damping[negative[0]](i, i) << " at omega = " << db.omega[negative[0]]
-      << " rad/s) at omega = " << frequencyList(db.omega, negative)
-      << " rad/s: a body radiating waves cannot gain energy from them";
-    throw Error(s.str());
+      << " rad/s) at omega = " << frequencyList(db.omega, negative) << " rad/s";
+    if (n < 2 || kernel0 < 0.0) {
+      s << ", and so is its kernel K" << i + 1 << i + 1 << "(0) = (2/pi) int B dw = " << kernel0
+        << ": a body radiating waves cannot gain energy from them";
+      throw Error(s.str());
+    }
+    warnings.push_back(s.str() + " (its kernel K(0) is positive, so the radiation stays passive overall)");
   }
   std::vector<std::size_t> indefinite;
   double worst = 0.0;
