@@ -59,6 +59,15 @@ struct HydroDatabase {
   void validate() const;
 };
 
+// Passivity of the radiation damping: a body that radiates waves loses energy to them, so B(w)
+// is positive semi-definite at every frequency (Newman 1977, "Marine Hydrodynamics", sec. 6.18;
+// Perez & Fossen 2008 for the kernel's passivity). A diagonal B_ii(w) negative (beyond 1e-3 of
+// that coefficient's largest magnitude) is an Error naming the database, the degree of freedom
+// and the frequencies when its kernel K_ii(0) = (2/pi) int B_ii dw is negative too, a warning
+// otherwise (local noise of a panel solver); a further warning names the frequencies where B(w),
+// scaled by its diagonal, has an eigenvalue below -1e-3 (a kernel that is not passive).
+std::vector<std::string> checkDampingPassivity(const HydroDatabase& db);
+
 // Re-expresses every coefficient about another point (mesh coordinates): with r = old - new,
 // velocities transform as V_old = T V_new, T = [I, -[r]x; 0, I], so matrices become T^T A T and
 // forces (F, M) become (F, M + r x F). Hydrostatic stiffness is left as is (it depends on the

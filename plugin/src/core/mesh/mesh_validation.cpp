@@ -52,6 +52,58 @@ std::size_t weldVertices(TriangleMesh& mesh, double tol) {
   return merged;
 }
 
+void checkTriangleCount(const TriangleMesh& mesh, const MeshValidationOptions& options) {
+  if (mesh.triangles.size() <= options.max_triangles) return;
+  std::ostringstream s;
+  s << describe(mesh) << " has " << mesh.triangles.size() << " triangles, more than the limit of "
+    << options.max_triangles << " (docs/cli.md, \"Limits\")";
+  throw Error(s.str());
+}
+
+// The same three vertices twice (in either orientation): a face pasted twice, which the edge
+// count alone would only report as non-manifold edges.
+void checkDuplicateFaces(const TriangleMesh& mesh, const MeshValidationOptions& options, MeshReport& report) {
+  std::map<std::array<int, 3>, int> first;
+  std::vector<std::pair<int, int>> duplicates;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    std::array<int, 3> key = mesh.triangles[i];
+    std::sort(key.begin(), key.end());
+    const auto [it, inserted] = first.emplace(key, static_cast<int>(i));
+    if (!inserted) duplicates.emplace_back(it->second, static_cast<int>(i));
+  }
+  if (duplicates.empty()) return;
+  std::ostringstream s;
+  s << describe(mesh) << ": " << duplicates.size() << " duplicate face(s) (the same three vertices twice), e.g. triangles";
+  for (std::size_t i = 0; i < std::min<std::size_t>(duplicates.size(), 6); ++i)
+    s << " (" << duplicates[i].first << ", " << duplicates[i].second << ")";
+  if (options.require_closed) throw Error(s.str());
+  report.warnings.push_back(s.str());
+}
+
+// Crossings below the calm waterline z = 0 count volume and waterplane twice at rest: an error.
+// Above it (a deckhouse sunk into the deck) they matter only when the hull heels or heaves that
+// far: a warning.
+void checkSelfIntersections(const TriangleMesh& mesh, MeshReport& report) {
+  const auto pairs = findSelfIntersections(mesh, 256);
+  if (pairs.empty()) return;
+  auto lowest = [&](int t) {
+    double z = mesh.vertices[std::size_t(mesh.triangles[std::size_t(t)][0])].z();
+    for (int v : mesh.triangles[std::size_t(t)]) z = std::min(z, mesh.vertices[std::size_t(v)].z());
+    return z;
+  };
+  std::vector<std::pair<int, int>> below;
+  for (const auto& p : pairs)
+    if (std::min(lowest(p.first), lowest(p.second)) < 0.0) below.push_back(p);
+  const auto& named = below.empty() ? pairs : below;
+  std::ostringstream s;
+  s << describe(mesh) << " intersects itself: triangles";
+  for (std::size_t i = 0; i < std::min<std::size_t>(named.size(), 6); ++i)
+    s << " (" << named[i].first << ", " << named[i].second << ")";
+  s << (named.size() > 6 ? " and more" : "") << " cross each other";
+  if (!below.empty()) throw Error(s.str() + " below the calm waterline (its volume and waterplane would count twice)");
+  report.warnings.push_back(s.str() + ", all above the calm waterline (the overlap counts twice if it is immersed)");
+}
+
 struct EdgeUse {
   int triangle;
   bool forward;  // traversed a -> b with a < b
@@ -62,6 +114,7 @@ struct EdgeUse {
 MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options) {
   MeshReport report;
   if (mesh.triangles.empty()) throw Error(describe(mesh) + " has no triangles");
+  checkTriangleCount(mesh, options);
   for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
     if (!mesh.vertices[i].allFinite()) {
       std::ostringstream s;
@@ -107,6 +160,8 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
   mesh.triangles = std::move(kept);
   if (mesh.triangles.empty()) throw Error(describe(mesh) + " has only degenerate triangles");
 
+  checkDuplicateFaces(mesh, options, report);
+
   // Edge topology.
   std::map<std::pair<int, int>, std::vector<EdgeUse>> edges;
   for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
@@ -136,11 +191,14 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
   if (!report.non_manifold_edges.empty()) {
     std::ostringstream s;
     s << describe(mesh) << ": " << report.non_manifold_edges.size()
-      << " non-manifold edge(s) shared by more than two triangles, e.g. vertices "
-      << report.non_manifold_edges[0].a << "-" << report.non_manifold_edges[0].b;
+      << " non-manifold edge(s) shared by more than two triangles, e.g. vertices";
+    for (std::size_t i = 0; i < std::min<std::size_t>(report.non_manifold_edges.size(), 6); ++i)
+      s << " " << report.non_manifold_edges[i].a << "-" << report.non_manifold_edges[i].b;
+    // A hull whose edges bound three or more faces encloses no single volume.
+    if (options.require_closed) throw Error(s.str() + ": not a closed hull");
     report.warnings.push_back(s.str());
   }
-  if (!report.closed) {
+  if (!report.open_edges.empty()) {
     std::ostringstream s;
     s << describe(mesh) << " is open: " << report.open_edges.size() << " boundary edge(s), e.g. vertices";
     for (std::size_t i = 0; i < std::min<std::size_t>(report.open_edges.size(), 6); ++i)
@@ -148,6 +206,8 @@ MeshReport validateMesh(TriangleMesh& mesh, const MeshValidationOptions& options
     if (options.require_closed) throw Error(s.str());
     report.warnings.push_back(s.str() + " (buoyancy is exact only for closed meshes)");
   }
+
+  if (options.require_closed && options.check_self_intersection) checkSelfIntersections(mesh, report);
 
   // Outward orientation: the enclosed volume, taken about the vertex centroid so that it also
   // means something for a hull left open above the waterline, must be positive.
