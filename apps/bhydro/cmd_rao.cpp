@@ -78,6 +78,10 @@ int run(const Options& o) {
     for (const auto& [name, t] : b.forces) jb["forces"][name] = harmonicJson(t);
     j["bodies"][b.name] = jb;
   }
+  for (const auto& jr : r.joints)
+    j["joints"][jr.name] = {{"mean_power", jr.mean_power},
+                            {"x_rel_amplitude", jr.x_rel_amplitude},
+                            {"x_rel_phase_deg", jr.x_rel_phase_deg}};
   std::ofstream out(o.out);
   if (!out) throw Error("cannot write '" + o.out + "'");
   out << j.dump(1) << "\n";

@@ -103,6 +103,13 @@ class BemSolver {
   const PanelSymmetry& symmetry() const { return symmetry_; }
 
   FrequencyResult solveFrequency(double omega, const std::vector<double>& headings) const;
+  // The panel potentials (N x columns) for any normal velocities vn (N x columns) at frequency
+  // omega, with the lid and the symmetry: what solveFrequency does for its 6 modes and headings,
+  // for the modes of several bodies in one panel mesh (bem_multibody.h). Wall times optional.
+  Eigen::MatrixXcd solvePotentials(double omega, const Eigen::MatrixXcd& vn, double* assembly_seconds = nullptr,
+                                   double* solve_seconds = nullptr) const;
+  // The same at w -> 0 (image_sign +1, infinite depth only) and w -> inf (-1), real.
+  Eigen::MatrixXd solveLimitPotentials(double image_sign, const Eigen::MatrixXd& vn) const;
   // Points on the interior free surface (z = 0 inside the waterline) for irregular-frequency
   // removal; empty (the default) solves the plain square system.
   void setLidPoints(std::vector<Vec3> points) { lid_points_ = std::move(points); }

@@ -74,6 +74,21 @@ class FloatingBody {
   std::vector<std::pair<std::string, Wrench>> last_wrenches_;
 };
 
+// Something that joins bodies (a joint with its power take-off, bhydro/joints.h), owned by the
+// HydroWorld and called after every Bullet substep, before the force models' endStep: a joint
+// corrects the bodies' positions there and a power take-off accounts its energy. Its output
+// channels are CSV columns NAME.<channel> (e.g. "pto.power").
+class BodyCoupling {
+ public:
+  virtual ~BodyCoupling() = default;
+  virtual const std::string& name() const = 0;
+  virtual void afterSubstep(double dt) = 0;
+  virtual std::vector<std::string> channelNames() const { return {}; }
+  virtual void channelValues(std::vector<double>& /*out: appended, in channelNames() order*/) const {}
+  // The value of one channel (NaN if the coupling has none of that name).
+  double channel(const std::string& channel_name) const;
+};
+
 struct FloatingBodyDef {
   std::string name = "body";
   TriangleMesh mesh;                   // mesh coordinates
@@ -116,6 +131,17 @@ class HydroWorld {
   const std::vector<std::unique_ptr<FloatingBody>>& bodies() const { return bodies_; }
   FloatingBody* findBody(const std::string& name) const;
 
+  // Infinite-frequency added mass across bodies (a multi-body database's 6N x 6N A(inf), about
+  // each CG, each body's blocks in its mesh axes): the bodies' accelerations are then solved
+  // jointly, (M + A) a = G over the group (docs/theory-radiation.md, "Several bodies"). The
+  // group's diagonal blocks replace the bodies' own setAddedMass().
+  void setCoupledAddedMass(const std::vector<FloatingBody*>& group, const Eigen::MatrixXd& added_mass_mesh_axes);
+
+  // Takes ownership of a coupling (a joint); its name must be unique among couplings.
+  BodyCoupling& addCoupling(std::unique_ptr<BodyCoupling> coupling);
+  const std::vector<std::unique_ptr<BodyCoupling>>& couplings() const { return couplings_; }
+  BodyCoupling* findCoupling(const std::string& name) const;
+
   // Advances by frame_dt in `substeps` equal Bullet substeps (stepSimulation(frame_dt,
   // substeps, frame_dt / substeps)). Throws bhydro::Error if a force turned non-finite.
   void step(double frame_dt, int substeps = 1);
@@ -135,6 +161,14 @@ class HydroWorld {
   void applyForces(double dt);
   ForceContext contextFor(const FloatingBody& body, double dt) const;  // at the current time
   Wrench addedMassCorrection(const FloatingBody& body, const BodyState& state, const Wrench& forces) const;
+  struct CoupledAddedMass {
+    std::vector<std::size_t> members;  // indices into bodies_
+    Eigen::MatrixXd added_mass_body;   // 6N x 6N, each body's blocks in its body axes
+  };
+  std::vector<Wrench> coupledAddedMassCorrection(const CoupledAddedMass& group, const std::vector<BodyState>& states,
+                                                 const std::vector<Wrench>& totals) const;
+  Mat6 rigidMass(const FloatingBody& body, const Mat3& world_rotation) const;
+  std::vector<CoupledAddedMass> coupled_added_mass_;
 
   btDiscreteDynamicsWorld* world_;
   WaveField waves_;
@@ -145,6 +179,7 @@ class HydroWorld {
   long substep_count_ = 0;
   std::string error_;
   std::function<void(const HydroWorld&)> observer_;
+  std::vector<std::unique_ptr<BodyCoupling>> couplings_;
 };
 
 }  // namespace bhydro

@@ -20,6 +20,20 @@ struct CylinderSpec {
 };
 TriangleMesh makeVerticalCylinder(const CylinderSpec& spec);
 
+// A vertical annular cylinder (a ring float around a spar, as the RM3 point absorber's), axis z,
+// calm water at z = 0: outer and inner walls, keel and deck rings.
+struct AnnulusSpec {
+  double inner_radius = 1.0;     // m
+  double outer_radius = 2.0;     // m, > inner_radius
+  double draft = 1.0;            // m
+  double freeboard = 0.5;        // m
+  int circumferential = 32;      // panels around
+  int side_submerged = 3;        // rows on each wall below z = 0
+  int side_above = 1;            // rows on each wall above z = 0
+  int radial = 2;                // rings on the keel and on the deck
+};
+TriangleMesh makeAnnularCylinder(const AnnulusSpec& spec);
+
 // A vertical cylinder standing on the sea bed of water of depth `depth` (its base at z = -depth,
 // which the finite-depth panel solver drops as not wetted): `around` panels around, `rows` rows
 // down the wetted wall, one row and one deck ring above the water.

@@ -44,10 +44,19 @@ struct BodyRaoResult {
   std::map<std::string, HarmonicTable> forces;  // per force component, N and N m
 };
 
+// A joint with a power take-off: its mean absorbed power and its relative motion per frequency.
+struct JointRaoResult {
+  std::string name;
+  std::vector<double> mean_power;       // W, the mean of c v_rel^2 over the analysed periods
+  std::vector<double> x_rel_amplitude;  // m or rad, first harmonic of the relative motion
+  std::vector<double> x_rel_phase_deg;
+};
+
 struct RaoResult {
   std::vector<double> omega, wavenumber, wave_amplitude;
   double heading = 0.0;  // rad
   std::vector<BodyRaoResult> bodies;
+  std::vector<JointRaoResult> joints;  // those with a power take-off
 };
 
 // Runs the cases (in parallel). The scene's waves are replaced by one regular wave per frequency

@@ -12,6 +12,7 @@
 #include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
+#include "bhydro/joints.h"
 #include "bhydro/quadratic_velocity_model.h"
 #include "bhydro/spring_models.h"
 
@@ -25,7 +26,7 @@ namespace bhydro {
 // A mesh file (path) or a generator with its numeric parameters.
 struct MeshSourceDef {
   std::string path;                       // resolved path of a mesh file, or empty
-  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley"
+  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley", "annulus"
   std::map<std::string, double> params;   // generator parameters
   std::string describe() const;
 };
@@ -170,6 +171,7 @@ struct SceneDef {
   WavesDef waves;
   std::vector<BodySceneDef> bodies;
   std::vector<StaticSceneDef> statics;
+  std::vector<JointDef> joints;          // between bodies or a body and the world (bhydro/joints.h)
   double dt = 0.01;                      // s, Bullet substep
   double duration = 10.0;                // s
   double output_interval = 0.0;          // s, CSV row spacing (0: every step)

@@ -27,6 +27,8 @@ CsvRecorder::CsvRecorder(const HydroWorld& world) : world_(world) {
     for (const auto& c : components_.back())
       for (const char* w : wrench) columns_.push_back(b->name() + "." + c + "." + w);
   }
+  for (const auto& c : world.couplings())
+    for (const auto& channel : c->channelNames()) columns_.push_back(c->name() + "." + channel);
 }
 
 void CsvRecorder::writeHeader(std::ostream& out) const {
@@ -55,6 +57,7 @@ std::vector<double> CsvRecorder::row() const {
       for (int i = 0; i < 3; ++i) r.push_back(w.moment[i]);
     }
   }
+  for (const auto& c : world_.couplings()) c->channelValues(r);
   return r;
 }
 

@@ -68,6 +68,7 @@ HydroWorld::HydroWorld(btDiscreteDynamicsWorld* world, WaveField waves) : world_
 }
 
 HydroWorld::~HydroWorld() {
+  couplings_.clear();  // joints remove their constraints while the bodies still exist
   for (auto& b : owned_bodies_) world_->removeRigidBody(b.get());
   world_->setInternalTickCallback(nullptr, nullptr, true);
   world_->setInternalTickCallback(nullptr, nullptr, false);
@@ -166,6 +167,28 @@ FloatingBody& HydroWorld::attachBody(const std::string& name, btRigidBody* body,
   return *bodies_.back();
 }
 
+double BodyCoupling::channel(const std::string& channel_name) const {
+  const std::vector<std::string> names = channelNames();
+  std::vector<double> values;
+  channelValues(values);
+  for (std::size_t i = 0; i < names.size() && i < values.size(); ++i)
+    if (names[i] == channel_name) return values[i];
+  return std::nan("");
+}
+
+BodyCoupling& HydroWorld::addCoupling(std::unique_ptr<BodyCoupling> coupling) {
+  if (!coupling) throw Error("null body coupling");
+  if (findCoupling(coupling->name())) throw Error("two joints are named '" + coupling->name() + "'");
+  couplings_.push_back(std::move(coupling));
+  return *couplings_.back();
+}
+
+BodyCoupling* HydroWorld::findCoupling(const std::string& name) const {
+  for (const auto& c : couplings_)
+    if (c->name() == name) return c.get();
+  return nullptr;
+}
+
 FloatingBody* HydroWorld::findBody(const std::string& name) const {
   for (const auto& b : bodies_)
     if (b->name() == name) return b.get();
@@ -203,6 +226,7 @@ void HydroWorld::postTick(btDynamicsWorld* world, double dt) {
   self->time_ += dt;
   ++self->substep_count_;
   if (self->error_.empty()) {
+    for (auto& c : self->couplings_) c->afterSubstep(dt);
     for (auto& b : self->bodies_) {
       const ForceContext c = self->contextFor(*b, dt);
       for (auto& m : b->models_) m->endStep(c);
@@ -222,12 +246,7 @@ Wrench HydroWorld::addedMassCorrection(const FloatingBody& b, const BodyState& s
   const Mat3 R = s.pose.orientation.normalized().toRotationMatrix();
   const Mat6 T = blockRotation(R);
   const Mat6 A = T * b.added_mass_body_ * T.transpose();
-  Mat6 M = Mat6::Zero();
-  M.topLeftCorner<3, 3>() = b.mass_ * Mat3::Identity();
-  const btVector3 inv = b.body_->getInvInertiaDiagLocal();
-  const Vec3 I_body(inv.x() > 0 ? 1.0 / inv.x() : 0.0, inv.y() > 0 ? 1.0 / inv.y() : 0.0,
-                    inv.z() > 0 ? 1.0 / inv.z() : 0.0);
-  M.bottomRightCorner<3, 3>() = R * I_body.asDiagonal() * R.transpose();
+  const Mat6 M = rigidMass(b, R);
   Vec6 G;
   G << forces.force + b.mass_ * toEigen(world_->getGravity()), forces.moment;
   const Vec6 C = -A * (M + A).ldlt().solve(G);
@@ -239,8 +258,14 @@ Wrench HydroWorld::addedMassCorrection(const FloatingBody& b, const BodyState& s
 
 void HydroWorld::applyForces(double dt) {
   if (!error_.empty()) return;
-  for (auto& b : bodies_) {
+  // Pass 1: every body's force models at the state of the substep's start (no impulse applied
+  // yet, so couplings between bodies see one consistent state).
+  std::vector<Wrench> totals(bodies_.size());
+  std::vector<BodyState> states(bodies_.size());
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    FloatingBody* b = bodies_[i].get();
     const ForceContext c = contextFor(*b, dt);
+    states[i] = c.state;
     if (!c.state.pose.position.allFinite() || !c.state.pose.orientation.coeffs().allFinite() ||
         !c.state.linear_velocity.allFinite() || !c.state.angular_velocity.allFinite()) {
       std::ostringstream s;
@@ -249,7 +274,7 @@ void HydroWorld::applyForces(double dt) {
       error_ = s.str();
       return;
     }
-    Wrench total;
+    Wrench& total = totals[i];
     b->last_wrenches_.clear();
     for (auto& m : b->models_) {
       const Wrench w = m->compute(c);
@@ -269,15 +294,103 @@ void HydroWorld::applyForces(double dt) {
         }
       if (!merged) b->last_wrenches_.emplace_back(m->name(), w);
     }
-    if (b->has_added_mass_) {
-      const Wrench am = addedMassCorrection(*b, c.state, total);
-      total += am;
-      b->last_wrenches_.emplace_back("added_mass", am);
+  }
+  // Pass 2: the implicit added mass, per body or across the bodies of a coupled group.
+  std::vector<Wrench> corrections(bodies_.size());
+  std::vector<bool> corrected(bodies_.size(), false);
+  for (const auto& group : coupled_added_mass_) {
+    const std::vector<Wrench> c = coupledAddedMassCorrection(group, states, totals);
+    for (std::size_t k = 0; k < group.members.size(); ++k) {
+      corrections[group.members[k]] = c[k];
+      corrected[group.members[k]] = true;
+    }
+  }
+  for (std::size_t i = 0; i < bodies_.size(); ++i) {
+    FloatingBody* b = bodies_[i].get();
+    if (!corrected[i] && b->has_added_mass_) {
+      corrections[i] = addedMassCorrection(*b, states[i], totals[i]);
+      corrected[i] = true;
+    }
+    if (corrected[i]) {
+      totals[i] += corrections[i];
+      b->last_wrenches_.emplace_back("added_mass", corrections[i]);
     }
     // Impulse of the wrench over the substep (see the header for why not applyCentralForce).
-    b->body_->applyCentralImpulse(toBullet(total.force * dt));
-    b->body_->applyTorqueImpulse(toBullet(total.moment * dt));
+    b->body_->applyCentralImpulse(toBullet(totals[i].force * dt));
+    b->body_->applyTorqueImpulse(toBullet(totals[i].moment * dt));
   }
+}
+
+// The rigid-body mass matrix of a body about its CG in world axes.
+Mat6 HydroWorld::rigidMass(const FloatingBody& b, const Mat3& R) const {
+  Mat6 M = Mat6::Zero();
+  M.topLeftCorner<3, 3>() = b.mass_ * Mat3::Identity();
+  const btVector3 inv = b.body_->getInvInertiaDiagLocal();
+  const Vec3 I_body(inv.x() > 0 ? 1.0 / inv.x() : 0.0, inv.y() > 0 ? 1.0 / inv.y() : 0.0,
+                    inv.z() > 0 ? 1.0 / inv.z() : 0.0);
+  M.bottomRightCorner<3, 3>() = R * I_body.asDiagonal() * R.transpose();
+  return M;
+}
+
+// Added mass across bodies (docs/theory-radiation.md, "Several bodies"): the same implicit
+// correction as for one body with the 6N x 6N blocks, C = -A (M + A)^-1 G, M = diag(M_1 .. M_N)
+// and A_ab = T_a A_ab^body T_b^T (T = diag(R, R) of each body's axes), so that Bullet's
+// M^-1 (G + C) is the joint acceleration (M + A)^-1 G of the coupled bodies.
+std::vector<Wrench> HydroWorld::coupledAddedMassCorrection(const CoupledAddedMass& group,
+                                                           const std::vector<BodyState>& states,
+                                                           const std::vector<Wrench>& totals) const {
+  const std::size_t n = group.members.size();
+  const Eigen::Index m = Eigen::Index(6 * n);
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m), M = Eigen::MatrixXd::Zero(m, m);
+  Eigen::VectorXd G(m);
+  for (std::size_t k = 0; k < n; ++k) {
+    const std::size_t i = group.members[k];
+    const FloatingBody& b = *bodies_[i];
+    const Mat3 R = states[i].pose.orientation.normalized().toRotationMatrix();
+    const Eigen::Index at = Eigen::Index(6 * k);
+    T.block<6, 6>(at, at) = blockRotation(R);
+    M.block<6, 6>(at, at) = rigidMass(b, R);
+    G.segment<3>(at) = totals[i].force + b.mass_ * toEigen(world_->getGravity());
+    G.segment<3>(at + 3) = totals[i].moment;
+  }
+  const Eigen::MatrixXd A = T * group.added_mass_body * T.transpose();
+  const Eigen::VectorXd C = -A * (M + A).ldlt().solve(G);
+  std::vector<Wrench> out(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    out[k].force = C.segment<3>(Eigen::Index(6 * k));
+    out[k].moment = C.segment<3>(Eigen::Index(6 * k + 3));
+  }
+  return out;
+}
+
+void HydroWorld::setCoupledAddedMass(const std::vector<FloatingBody*>& group, const Eigen::MatrixXd& a_mesh_axes) {
+  const Eigen::Index m = Eigen::Index(6 * group.size());
+  if (group.size() < 2) throw Error("coupled added mass needs at least two bodies");
+  if (a_mesh_axes.rows() != m || a_mesh_axes.cols() != m) {
+    std::ostringstream s;
+    s << "coupled added mass of " << group.size() << " bodies must be " << m << " x " << m << ", got "
+      << a_mesh_axes.rows() << " x " << a_mesh_axes.cols();
+    throw Error(s.str());
+  }
+  if (!a_mesh_axes.allFinite()) throw Error("coupled added mass is not finite");
+  CoupledAddedMass c;
+  Eigen::MatrixXd T = Eigen::MatrixXd::Zero(m, m);
+  for (std::size_t k = 0; k < group.size(); ++k) {
+    std::size_t index = bodies_.size();
+    for (std::size_t i = 0; i < bodies_.size(); ++i)
+      if (bodies_[i].get() == group[k]) index = i;
+    if (index == bodies_.size()) throw Error("coupled added mass: a body is not in this HydroWorld");
+    for (const auto& other : coupled_added_mass_)
+      for (std::size_t j : other.members)
+        if (j == index) throw Error("body '" + group[k]->name() + "' is already in a coupled added-mass group");
+    c.members.push_back(index);
+    // Mesh axes -> body axes, per body, as setAddedMass does.
+    T.block<6, 6>(Eigen::Index(6 * k), Eigen::Index(6 * k)) =
+        blockRotation(group[k]->meshToBody().orientation.toRotationMatrix());
+    group[k]->has_added_mass_ = false;  // the group's diagonal blocks replace a body's own A(inf)
+  }
+  c.added_mass_body = T * (0.5 * (a_mesh_axes + a_mesh_axes.transpose())) * T.transpose();
+  coupled_added_mass_.push_back(std::move(c));
 }
 
 }  // namespace bhydro

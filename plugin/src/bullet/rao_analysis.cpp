@@ -14,6 +14,9 @@ namespace {
 struct CaseResult {
   std::vector<HarmonicTable> motion;                        // per body, one row
   std::vector<std::map<std::string, HarmonicTable>> forces;  // per body
+  std::vector<std::string> joints;                           // with a power take-off
+  std::vector<double> mean_power;                            // W, per joint
+  std::vector<std::complex<double>> x_rel;                   // per joint, first harmonic
 };
 
 void appendRow(HarmonicTable& t, const std::array<Harmonics, 6>& h) {
@@ -81,8 +84,17 @@ CaseResult runCase(const SceneDef& base, const RaoSettings& s, double omega, dou
   const double t_start = sim.time();
   std::vector<std::array<std::vector<double>, 6>> motion(nb);
   std::vector<std::map<std::string, std::array<std::vector<double>, 6>>> forces(nb);
+  std::vector<const BodyCoupling*> ptos;
+  for (const auto& c : sim.hydro().couplings())
+    if (std::isfinite(c->channel("power"))) ptos.push_back(c.get());
+  std::vector<double> power_sum(ptos.size(), 0.0);
+  std::vector<std::vector<double>> x_rel(ptos.size());
   for (long i = 0; i < window; ++i) {
     sim.step();
+    for (std::size_t j = 0; j < ptos.size(); ++j) {
+      power_sum[j] += ptos[j]->channel("power");
+      x_rel[j].push_back(ptos[j]->channel("x_rel"));
+    }
     for (std::size_t b = 0; b < nb; ++b) {
       const FloatingBody& body = *bodies[b];
       const BodyState st = body.state();
@@ -114,6 +126,12 @@ CaseResult runCase(const SceneDef& base, const RaoSettings& s, double omega, dou
     // led to it, evaluated at its start, t_start + j dt.
     appendRow(r.motion[b], analyse(motion[b], cycles, we, t_start + dt));
     for (const auto& [name, series] : forces[b]) appendRow(r.forces[b][name], analyse(series, cycles, we, t_start));
+  }
+  // The PTO's power and x_rel of sample j are those of the substep's start, t_start + j dt.
+  for (std::size_t j = 0; j < ptos.size(); ++j) {
+    r.joints.push_back(ptos[j]->name());
+    r.mean_power.push_back(power_sum[j] / static_cast<double>(window));
+    r.x_rel.push_back(analyseHarmonicsAt(x_rel[j], s.periods).first * std::polar(1.0, omega * t_start));
   }
   return r;
 }
@@ -184,6 +202,16 @@ RaoResult runRaoAnalysis(const SceneDef& scene, const RaoSettings& s,
       for (const auto& [name, row] : cases[i].forces[b]) appendTable(br.forces[name], row);
     }
     out.bodies.push_back(std::move(br));
+  }
+  for (std::size_t j = 0; j < cases.front().joints.size(); ++j) {
+    JointRaoResult jr;
+    jr.name = cases.front().joints[j];
+    for (int i = 0; i < total; ++i) {
+      jr.mean_power.push_back(cases[i].mean_power[j]);
+      jr.x_rel_amplitude.push_back(std::abs(cases[i].x_rel[j]));
+      jr.x_rel_phase_deg.push_back(std::arg(cases[i].x_rel[j]) * 180.0 / kPi);
+    }
+    out.joints.push_back(std::move(jr));
   }
   return out;
 }

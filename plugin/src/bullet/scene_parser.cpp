@@ -138,10 +138,12 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
       {"sphere", {"radius", "n_lat", "n_lon"}},
       {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
       {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
+      {"annulus", {"inner_radius", "outer_radius", "draft", "freeboard", "circumferential", "side_submerged",
+                   "side_above", "radial"}},
   };
   const auto it = known.find(m.generator);
   if (it == known.end())
-    f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
+    f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley, annulus)");
   for (auto kv = f.value().begin(); kv != f.value().end(); ++kv) {
     if (kv.key() == "generator") continue;
     if (!it->second.count(kv.key())) f[kv.key().c_str()].fail("is not a parameter of generator '" + m.generator + "'");
@@ -482,6 +484,55 @@ RenderDef parseRender(const Field& f) {
 
 }  // namespace
 
+// "joints": [{"name", "type", "bodies": [A, B or "world"], "anchor", "axis", "pto": {"stiffness",
+// "damping"}}] (docs/scene-format.md); the body names are checked against the scene's.
+std::vector<JointDef> parseJoints(const Field& f, const std::vector<BodySceneDef>& bodies) {
+  std::vector<JointDef> joints;
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < f.arraySize(); ++i) {
+    const Field j = f.at(i);
+    j.allowOnly({"name", "type", "bodies", "anchor", "axis", "pto", "comment"});
+    JointDef d;
+    d.name = j.has("name") ? j["name"].string() : "joint" + std::to_string(i);
+    if (d.name.empty()) j["name"].fail("must not be empty");
+    if (!names.insert(d.name).second) j["name"].fail("repeats the joint name '" + d.name + "'");
+    if (!j.has("type")) j.fail("needs \"type\": \"fixed\", \"hinge\", \"slider\" or \"ball\"");
+    d.type = j["type"].string();
+    if (d.type != "fixed" && d.type != "hinge" && d.type != "slider" && d.type != "ball")
+      j["type"].fail("must be \"fixed\", \"hinge\", \"slider\" or \"ball\", got \"" + d.type + "\"");
+    if (!j.has("bodies") || j["bodies"].arraySize() != 2) j.fail("needs \"bodies\": [A, B] (B may be \"world\")");
+    d.body_a = j["bodies"].at(0).string();
+    d.body_b = j["bodies"].at(1).string();
+    for (int k = 0; k < 2; ++k) {
+      const std::string& name = k == 0 ? d.body_a : d.body_b;
+      bool known = k == 1 && name == "world";
+      for (const auto& b : bodies) known |= b.name == name;
+      if (!known) j["bodies"].at(k).fail("names no body of the scene ('" + name + "')");
+    }
+    if (d.body_a == d.body_b) j["bodies"].fail("joins body '" + d.body_a + "' to itself");
+    if (!j.has("anchor")) j.fail("needs \"anchor\": [x, y, z] (m, world)");
+    d.anchor = j["anchor"].vec3();
+    if (j.has("axis")) {
+      d.axis = j["axis"].vec3();
+      if (!(d.axis.norm() > 1e-12)) j["axis"].fail("must be a non-zero vector");
+      d.axis.normalize();
+    } else if (d.type == "hinge" || d.type == "slider") {
+      j.fail("needs \"axis\": [x, y, z] for a " + d.type);
+    }
+    if (j.has("pto")) {
+      if (d.type != "hinge" && d.type != "slider") j["pto"].fail("needs a \"hinge\" or a \"slider\" joint");
+      const Field p = j["pto"];
+      p.allowOnly({"stiffness", "damping"});
+      PowerTakeOffDef pto;
+      if (p.has("stiffness")) pto.stiffness = p["stiffness"].nonNegative();
+      if (p.has("damping")) pto.damping = p["damping"].nonNegative();
+      d.pto = pto;
+    }
+    joints.push_back(d);
+  }
+  return joints;
+}
+
 SceneDef parseScene(const std::string& text, const std::string& source, const std::string& base_dir) {
   json root;
   try {
@@ -493,7 +544,7 @@ SceneDef parseScene(const std::string& text, const std::string& source, const st
   scene.source = source;
   const Field f(root, "", scene.source);
   f.allowOnly({"water", "waves", "bodies", "static", "dt", "duration", "output_interval", "gravity", "current",
-               "wind", "comment", "render"});
+               "wind", "comment", "render", "joints"});
   if (f.has("water")) {
     const Field w = f["water"];
     w.allowOnly({"density", "depth", "gravity"});
@@ -535,6 +586,7 @@ SceneDef parseScene(const std::string& text, const std::string& source, const st
     const Field s = f["static"];
     for (std::size_t i = 0; i < s.arraySize(); ++i) scene.statics.push_back(parseStatic(s.at(i), base_dir, i));
   }
+  if (f.has("joints")) scene.joints = parseJoints(f["joints"], scene.bodies);
   if (f.has("dt")) scene.dt = f["dt"].positive();
   if (f.has("duration")) scene.duration = f["duration"].positive();
   if (f.has("output_interval")) scene.output_interval = f["output_interval"].nonNegative();

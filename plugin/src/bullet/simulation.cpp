@@ -69,6 +69,18 @@ TriangleMesh buildMesh(const MeshSourceDef& m) {
     s.deck_rings = iparam(m, "deck_rings", s.deck_rings);
     return makeVerticalCylinder(s);
   }
+  if (m.generator == "annulus") {
+    AnnulusSpec s;
+    s.inner_radius = param(m, "inner_radius", s.inner_radius);
+    s.outer_radius = param(m, "outer_radius", s.outer_radius);
+    s.draft = param(m, "draft", s.draft);
+    s.freeboard = param(m, "freeboard", s.freeboard);
+    s.circumferential = iparam(m, "circumferential", s.circumferential);
+    s.side_submerged = iparam(m, "side_submerged", s.side_submerged);
+    s.side_above = iparam(m, "side_above", s.side_above);
+    s.radial = iparam(m, "radial", s.radial);
+    return makeAnnularCylinder(s);
+  }
   if (m.generator == "sphere")
     return makeSphere(param(m, "radius", 1.0), iparam(m, "n_lat", 16), iparam(m, "n_lon", 32));
   if (m.generator == "box")
@@ -422,6 +434,9 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
       }
     }
   }
+
+  for (std::size_t i = 0; i < scene_.joints.size(); ++i)
+    addJoint(*hydro_, scene_.joints[i], "scene '" + scene_.source + "': joints[" + std::to_string(i) + "]");
 
   for (const auto& s : scene_.statics) {
     StaticBody sb;

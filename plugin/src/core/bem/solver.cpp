@@ -570,19 +570,31 @@ std::vector<Eigen::Vector2d> BemSolver::farFieldDrift(const FrequencyResult& r, 
 
 FrequencyResult BemSolver::solveFrequency(double omega, const std::vector<double>& headings) const {
   const std::size_t n = panels_.count();
-  const double K = omega * omega / options_.gravity;
-  const double depth = options_.depth;
-  const auto t0 = std::chrono::steady_clock::now();
   // Normal velocities of the 6 radiation modes and, per heading, of the diffraction problem:
   // dphi_D/dn = -dphi_I/dn.
   const std::size_t nh = headings.size();
   Eigen::MatrixXcd vn(n, 6 + nh);
   vn.leftCols(6) = normals6_.cast<Complex>();
   for (std::size_t h = 0; h < nh; ++h) vn.col(6 + h) = -incidentNormalVelocity(omega, headings[h]);
+  double assembly = 0.0, solve = 0.0;
+  Eigen::MatrixXcd phi = solvePotentials(omega, vn, &assembly, &solve);
+  FrequencyResult r = coefficients(omega, headings, std::move(phi));
+  r.assembly_seconds = assembly;
+  r.solve_seconds = solve;
+  return r;
+}
+
+Eigen::MatrixXcd BemSolver::solvePotentials(double omega, const Eigen::MatrixXcd& vn, double* assembly_seconds,
+                                            double* solve_seconds) const {
+  const std::size_t n = panels_.count();
+  if (std::size_t(vn.rows()) != n) throw Error("bem: solvePotentials needs one normal velocity row per panel");
+  const double K = omega * omega / options_.gravity;
+  const double depth = options_.depth;
+  const auto t0 = std::chrono::steady_clock::now();
   if (symmetry_.planes != 0) {
-    FrequencyResult r = coefficients(omega, headings, solveBySymmetry(K, 1.0, true, vn));
-    r.assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    return r;
+    Eigen::MatrixXcd phi = solveBySymmetry(K, 1.0, true, vn);
+    if (assembly_seconds) *assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return phi;
   }
   // Finite depth: the Green function's table for this frequency (docs/theory-bem.md, sec. 10).
   std::optional<FiniteDepthGreenFunction> finite;
@@ -670,10 +682,9 @@ FrequencyResult BemSolver::solveFrequency(double omega, const std::vector<double
     phi = solveRefined(M, -(S * vn) + a * (LH * c));
   }
   const auto t2 = std::chrono::steady_clock::now();
-  FrequencyResult r = coefficients(omega, headings, std::move(phi));
-  r.assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
-  r.solve_seconds = std::chrono::duration<double>(t2 - t1).count();
-  return r;
+  if (assembly_seconds) *assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
+  if (solve_seconds) *solve_seconds = std::chrono::duration<double>(t2 - t1).count();
+  return phi;
 }
 
 FrequencyResult BemSolver::coefficients(double omega, const std::vector<double>& headings, Eigen::MatrixXcd phi) const {
@@ -706,13 +717,17 @@ FrequencyResult BemSolver::coefficients(double omega, const std::vector<double>&
 
 Mat6 BemSolver::limitAddedMass(double image_sign) const {
   const std::size_t n = panels_.count();
+  Eigen::MatrixXd na = normals6_;
+  for (std::size_t i = 0; i < n; ++i) na.row(i) *= panels_.area[i];
+  return -options_.density * (na.transpose() * solveLimitPotentials(image_sign, normals6_));
+}
+
+Eigen::MatrixXd BemSolver::solveLimitPotentials(double image_sign, const Eigen::MatrixXd& vn) const {
+  const std::size_t n = panels_.count();
   const double depth = options_.depth;
   if (std::isfinite(depth) && image_sign > 0.0)
     throw Error("bem: A(0) is not defined in finite depth (the heave added mass grows without bound as w -> 0)");
-  Eigen::MatrixXd na = normals6_;
-  for (std::size_t i = 0; i < n; ++i) na.row(i) *= panels_.area[i];
-  if (symmetry_.planes != 0)
-    return -options_.density * (na.transpose() * solveBySymmetry(0.0, image_sign, false, normals6_.cast<Complex>()).real());
+  if (symmetry_.planes != 0) return solveBySymmetry(0.0, image_sign, false, vn.cast<Complex>()).real();
   Eigen::MatrixXd S(n, n), M(n, n);
   const WaveKernel none{};
 #pragma omp parallel for schedule(dynamic, 8)
@@ -726,8 +741,7 @@ Mat6 BemSolver::limitAddedMass(double image_sign) const {
     }
     M(i, i) += 2.0 * kPi;
   }
-  const Eigen::MatrixXd phi = Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(-(S * normals6_));
-  return -options_.density * (na.transpose() * phi);
+  return Eigen::PartialPivLU<Eigen::MatrixXd>(M).solve(-(S * vn));
 }
 
 // Reflection g (bit 1: y -> -y, bit 2: x -> -x) of a point.

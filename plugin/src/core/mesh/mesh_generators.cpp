@@ -123,6 +123,38 @@ TriangleMesh makeVerticalCylinder(const CylinderSpec& s) {
   return b.finish(name.str());
 }
 
+TriangleMesh makeAnnularCylinder(const AnnulusSpec& s) {
+  require(s.inner_radius > 0 && s.outer_radius > s.inner_radius && s.draft > 0 && s.freeboard > 0,
+          "annulus needs 0 < inner_radius < outer_radius and positive draft and freeboard");
+  require(s.circumferential >= 3 && s.side_submerged >= 1 && s.side_above >= 1 && s.radial >= 1,
+          "annulus panel counts must be at least 3 around and 1 otherwise");
+  SoupBuilder b;
+  const int n = s.circumferential;
+  auto at = [&](double r, int i, double z) {
+    const double phi = 2.0 * kPi * i / n;
+    return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+  };
+  std::vector<double> zs;
+  for (int j = 0; j <= s.side_submerged; ++j) zs.push_back(-s.draft + s.draft * j / s.side_submerged);
+  for (int j = 1; j <= s.side_above; ++j) zs.push_back(s.freeboard * j / s.side_above);
+  const double ro = s.outer_radius, ri = s.inner_radius;
+  for (int i = 0; i < n; ++i) {
+    for (std::size_t j = 0; j + 1 < zs.size(); ++j) {
+      // Outer wall facing out, inner wall facing the axis (counter-clockwise seen from the water).
+      b.quad(at(ro, i, zs[j]), at(ro, i + 1, zs[j]), at(ro, i + 1, zs[j + 1]), at(ro, i, zs[j + 1]));
+      b.quad(at(ri, i + 1, zs[j]), at(ri, i, zs[j]), at(ri, i, zs[j + 1]), at(ri, i + 1, zs[j + 1]));
+    }
+    for (int k = 0; k < s.radial; ++k) {
+      const double r0 = ri + (ro - ri) * k / s.radial, r1 = ri + (ro - ri) * (k + 1) / s.radial;
+      b.quad(at(r0, i, s.freeboard), at(r1, i, s.freeboard), at(r1, i + 1, s.freeboard), at(r0, i + 1, s.freeboard));
+      b.quad(at(r0, i + 1, -s.draft), at(r1, i + 1, -s.draft), at(r1, i, -s.draft), at(r0, i, -s.draft));
+    }
+  }
+  std::ostringstream name;
+  name << "annulus Ri=" << ri << " Ro=" << ro << " T=" << s.draft << " F=" << s.freeboard;
+  return b.finish(name.str());
+}
+
 TriangleMesh makeBottomMountedCylinder(double radius, double depth, int around, int rows, double freeboard) {
   CylinderSpec s;
   s.radius = radius;

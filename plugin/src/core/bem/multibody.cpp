@@ -1,0 +1,206 @@
+// Several bodies in one panel solve (bhydro/bem_multibody.h).
+#include "bhydro/bem_multibody.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "bhydro/error.h"
+#include "bhydro/hydrostatics.h"
+#include "bhydro/waves.h"
+
+namespace bhydro::bem {
+namespace {
+
+void append(PanelMesh& all, const PanelMesh& one) {
+  all.vertices.insert(all.vertices.end(), one.vertices.begin(), one.vertices.end());
+  all.centroid.insert(all.centroid.end(), one.centroid.begin(), one.centroid.end());
+  all.normal.insert(all.normal.end(), one.normal.begin(), one.normal.end());
+  all.area.insert(all.area.end(), one.area.begin(), one.area.end());
+  all.size.insert(all.size.end(), one.size.begin(), one.size.end());
+}
+
+double medianSize(std::vector<double> sizes) {
+  std::nth_element(sizes.begin(), sizes.begin() + sizes.size() / 2, sizes.end());
+  return sizes[sizes.size() / 2];
+}
+
+}  // namespace
+
+MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, const BemOptions& o) {
+  validateBemOptions(o);
+  if (bodies.empty()) throw Error("bem: no bodies to solve");
+  const std::size_t nb = bodies.size(), m = 6 * nb;
+  MultiBodyBemResult r;
+  r.density = o.density;
+  r.gravity = o.gravity;
+  r.depth = o.depth;
+  r.omega = o.omega;
+  r.heading = o.heading;
+  r.hydrostatic_stiffness = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
+  r.mass = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
+  PanelMesh all;
+  std::vector<std::size_t> first(nb + 1, 0);  // panels of body b: [first[b], first[b + 1])
+  std::vector<Vec3> lid;
+  bool every_mass = true;
+  for (std::size_t b = 0; b < nb; ++b) {
+    const MultiBodyHull& body = bodies[b];
+    const std::string where = "bem: body " + std::to_string(b + 1) + " ('" + body.name + "')";
+    PanelMesh one;
+    std::vector<WaterlineSegment> waterline;
+    try {
+      one = PanelMesh::fromTriangles(immersedMesh(body.hull, &waterline), o.depth);
+    } catch (const Error& e) {
+      throw Error(where + ": " + e.what());
+    }
+    if (one.count() == 0) throw Error(where + " has no immersed panel");
+    if (o.lid) {
+      const std::vector<Vec3> points = lidPoints(waterline, 1.5 * medianSize(one.size));
+      lid.insert(lid.end(), points.begin(), points.end());
+    }
+    append(all, one);
+    first[b + 1] = all.count();
+    const Hydrostatics hs = computeHydrostatics(body.hull, body.reference_point, o.density, o.gravity);
+    r.hydrostatic_stiffness.block<6, 6>(Eigen::Index(6 * b), Eigen::Index(6 * b)) = hs.stiffness;
+    r.mass.block<6, 6>(Eigen::Index(6 * b), Eigen::Index(6 * b)) = body.mass;
+    every_mass &= !body.mass.isZero();
+    r.volume.push_back(hs.volume);
+    r.names.push_back(body.name);
+    r.reference_points.push_back(body.reference_point);
+  }
+  BemSolver solver(all, o);
+  solver.setLidPoints(lid);
+  const std::size_t n = all.count();
+  // Generalised normals of the 6B modes: body b's n_j (rotations about its reference point) on
+  // its own panels, zero on the others'.
+  Eigen::MatrixXd normals = Eigen::MatrixXd::Zero(Eigen::Index(n), Eigen::Index(m));
+  for (std::size_t b = 0; b < nb; ++b)
+    for (std::size_t i = first[b]; i < first[b + 1]; ++i) {
+      const Vec3& nn = all.normal[i];
+      const Vec3 rn = (all.centroid[i] - bodies[b].reference_point).cross(nn);
+      normals.block<1, 6>(Eigen::Index(i), Eigen::Index(6 * b)) << nn.x(), nn.y(), nn.z(), rn.x(), rn.y(), rn.z();
+    }
+  Eigen::MatrixXd na = normals;
+  for (std::size_t i = 0; i < n; ++i) na.row(Eigen::Index(i)) *= all.area[i];
+  const Eigen::MatrixXcd nac = na.transpose().cast<Complex>();
+  const double rho = o.density;
+  if (o.compute_limits) {
+    // A(inf) (and A(0) in deep water) of the system: -rho int phi_j n_i dS with the limit kernels.
+    r.added_mass_inf = -rho * (na.transpose() * solver.solveLimitPotentials(-1.0, normals));
+    r.has_added_mass_inf = true;
+    if (!std::isfinite(o.depth)) {
+      r.added_mass_zero = -rho * (na.transpose() * solver.solveLimitPotentials(1.0, normals));
+      r.has_added_mass_zero = true;
+    }
+  }
+  const std::size_t nh = o.heading.size(), nw = o.omega.size();
+  r.froude_krylov.assign(nh, std::vector<Eigen::VectorXcd>(nw));
+  r.diffraction = r.excitation = r.haskind = r.froude_krylov;
+  for (std::size_t w = 0; w < nw; ++w) {
+    const double omega = o.omega[w];
+    Eigen::MatrixXcd vn(Eigen::Index(n), Eigen::Index(m + nh));
+    vn.leftCols(Eigen::Index(m)) = normals.cast<Complex>();
+    std::vector<Eigen::VectorXcd> phi_i(nh), dphi_i(nh);
+    for (std::size_t h = 0; h < nh; ++h) {
+      phi_i[h] = solver.incidentPotential(omega, o.heading[h]);
+      dphi_i[h] = solver.incidentNormalVelocity(omega, o.heading[h]);
+      vn.col(Eigen::Index(m + h)) = -dphi_i[h];  // diffraction: dphi_D/dn = -dphi_I/dn on every body
+    }
+    const Eigen::MatrixXcd phi = solver.solvePotentials(omega, vn);
+    const Eigen::MatrixXcd radiation = phi.leftCols(Eigen::Index(m));
+    // A_ij + i B_ij / w = -rho int phi_j n_i dS (Newman 1977, eq. 6.150), over all bodies.
+    const Eigen::MatrixXcd F = -rho * (nac * radiation);
+    r.added_mass.push_back(F.real());
+    r.damping.push_back(omega * F.imag());
+    const Complex iwr(0.0, omega * rho);
+    for (std::size_t h = 0; h < nh; ++h) {
+      r.froude_krylov[h][w] = -iwr * (nac * phi_i[h]);
+      r.diffraction[h][w] = -iwr * (nac * phi.col(Eigen::Index(m + h)));
+      r.excitation[h][w] = r.froude_krylov[h][w] + r.diffraction[h][w];
+      // Haskind: X_j = -i w rho int (phi_I n_j - phi_j dphi_I/dn) dS over the whole boundary.
+      Eigen::VectorXcd x = Eigen::VectorXcd::Zero(Eigen::Index(m));
+      for (std::size_t j = 0; j < m; ++j) {
+        Complex s = 0.0;
+        for (std::size_t i = 0; i < n; ++i)
+          s += all.area[i] * (phi_i[h][Eigen::Index(i)] * normals(Eigen::Index(i), Eigen::Index(j)) -
+                              radiation(Eigen::Index(i), Eigen::Index(j)) * dphi_i[h][Eigen::Index(i)]);
+        x[Eigen::Index(j)] = -iwr * s;
+      }
+      r.haskind[h][w] = x;
+    }
+  }
+  if (every_mass) {
+    r.rao.assign(nh, std::vector<Eigen::VectorXcd>(nw));
+    const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
+    for (std::size_t h = 0; h < nh; ++h)
+      for (std::size_t w = 0; w < nw; ++w) r.rao[h][w] = solveCoupledMotion(r, w, h, zero, zero);
+  }
+  return r;
+}
+
+Eigen::VectorXcd solveCoupledMotion(const MultiBodyBemResult& r, std::size_t w, std::size_t h,
+                                    const Eigen::MatrixXd& extra_stiffness, const Eigen::MatrixXd& extra_damping) {
+  const double om = r.omega.at(w);
+  const Eigen::MatrixXcd Z = (-om * om * (r.mass + r.added_mass.at(w)) + r.hydrostatic_stiffness + extra_stiffness)
+                                 .cast<Complex>() +
+                             Complex(0.0, -om) * (r.damping.at(w) + extra_damping).cast<Complex>();
+  return Z.fullPivLu().solve(r.excitation.at(h).at(w));
+}
+
+HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec3& origin) {
+  if (b >= r.bodyCount()) throw Error("bem: multi-body result has no body " + std::to_string(b + 1));
+  HydroDatabase db;
+  db.source = "bhydro bem, body " + std::to_string(b + 1) + " ('" + r.names[b] + "') of " +
+              std::to_string(r.bodyCount()) + " solved together";
+  db.density = r.density;
+  db.gravity = r.gravity;
+  db.depth = r.depth;
+  db.reference_point = r.reference_points[b] - origin;
+  db.omega = r.omega;
+  db.heading = r.heading;
+  for (std::size_t w = 0; w < r.omega.size(); ++w) {
+    db.added_mass.push_back(r.block(r.added_mass[w], b, b));
+    db.damping.push_back(r.block(r.damping[w], b, b));
+  }
+  db.has_added_mass_inf = r.has_added_mass_inf;
+  if (r.has_added_mass_inf) db.added_mass_inf = r.block(r.added_mass_inf, b, b);
+  db.has_added_mass_zero = r.has_added_mass_zero;
+  if (r.has_added_mass_zero) db.added_mass_zero = r.block(r.added_mass_zero, b, b);
+  const Eigen::Index at = Eigen::Index(6 * b);
+  const std::size_t nh = r.heading.size(), nw = r.omega.size();
+  db.excitation.assign(nh, std::vector<CVec6>(nw));
+  db.froude_krylov = db.diffraction = db.excitation;
+  for (std::size_t w = 0; w < nw; ++w) {
+    const double k = std::isfinite(r.depth) ? solveDispersion(r.omega[w], r.depth, r.gravity)
+                                            : r.omega[w] * r.omega[w] / r.gravity;
+    for (std::size_t h = 0; h < nh; ++h) {
+      const Complex shift = std::polar(1.0, -k * (origin.x() * std::cos(r.heading[h]) + origin.y() * std::sin(r.heading[h])));
+      db.excitation[h][w] = shift * r.excitation[h][w].segment<6>(at);
+      db.froude_krylov[h][w] = shift * r.froude_krylov[h][w].segment<6>(at);
+      db.diffraction[h][w] = shift * r.diffraction[h][w].segment<6>(at);
+    }
+  }
+  db.hydrostatic_stiffness = r.block(r.hydrostatic_stiffness, b, b);
+  db.volume = r.volume[b];
+  db.mass_matrix = r.block(r.mass, b, b);
+  return db;
+}
+
+std::vector<Mat6> dampingBlocks(const MultiBodyBemResult& r, std::size_t a, std::size_t b) {
+  std::vector<Mat6> out;
+  for (const auto& d : r.damping) out.push_back(r.block(d, a, b));
+  return out;
+}
+
+Eigen::MatrixXd relativeDofMatrix(std::size_t bodies, std::size_t a, std::size_t b, int dof, double value) {
+  Eigen::MatrixXd k = Eigen::MatrixXd::Zero(Eigen::Index(6 * bodies), Eigen::Index(6 * bodies));
+  const Eigen::Index ia = Eigen::Index(6 * a + std::size_t(dof)), ib = Eigen::Index(6 * b + std::size_t(dof));
+  k(ia, ia) += value;
+  k(ib, ib) += value;
+  k(ia, ib) -= value;
+  k(ib, ia) -= value;
+  return k;
+}
+
+}  // namespace bhydro::bem

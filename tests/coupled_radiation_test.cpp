@@ -1,0 +1,112 @@
+// Coupled hydrodynamics of bodies solved together, in the time domain (plugin/src/bullet/
+// coupled_radiation.cpp), checked on an RM3-like two-body heaving point absorber: a ring float
+// sliding on a spar with a linear power take-off between them, in a regular wave. The time-domain
+// float, spar and relative heave amplitudes equal the 12 x 12 frequency-domain solution with the
+// PTO within 3 %, and the mean absorbed power equals 1/2 c w^2 |x_rel|^2 within 3 %.
+#include <btBulletDynamicsCommon.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "bhydro/bem_multibody.h"
+#include "bhydro/coupled_radiation.h"
+#include "bhydro/mesh_generators.h"
+#include "bhydro/scene.h"
+#include "bhydro/spectral_analysis.h"
+
+namespace bhydro {
+namespace {
+
+// Float: ring of radii 1.5 m and 4 m, draft 1.5 m; spar: cylinder of radius 1 m, draft 8 m.
+// Coarse panels so the whole check runs in seconds.
+const char* kFloat = R"({"generator": "annulus", "inner_radius": 1.5, "outer_radius": 4, "draft": 1.5, "freeboard": 1,
+                         "circumferential": 16, "side_submerged": 2, "side_above": 1, "radial": 2})";
+const char* kSpar = R"({"generator": "cylinder", "radius": 1, "draft": 8, "freeboard": 2, "circumferential": 12,
+                        "side_submerged": 6, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
+const double kFloatMass = 1025.0 * kPi * (16.0 - 2.25) * 1.5;  // floats at its design draft
+const double kSparMass = 1025.0 * kPi * 8.0;
+const double kPtoDamping = 1.5e5, kPtoStiffness = 2.0e4;  // N s/m, N/m
+
+std::string scene(double omega, double amplitude, double dt) {
+  const std::string w = std::to_string(omega), a = std::to_string(amplitude);
+  return R"({"waves": {"type": "regular", "amplitude": )" + a + R"(, "omega": )" + w + R"(, "ramp_s": 25},
+    "bodies": [
+      {"name": "float", "mesh": )" + std::string(kFloat) + R"(, "mass": )" + std::to_string(kFloatMass) +
+         R"(, "cg": [0, 0, -0.3], "gyration": [2.5, 2.5, 3], "dofs": ["heave"]},
+      {"name": "spar", "mesh": )" + kSpar + R"(, "mass": )" + std::to_string(kSparMass) +
+         R"(, "cg": [0, 0, -5.5], "gyration": [2.5, 2.5, 0.7], "dofs": ["heave"]}],
+    "joints": [{"name": "pto", "type": "slider", "bodies": ["float", "spar"], "anchor": [0, 0, 0], "axis": [0, 0, 1],
+                "pto": {"stiffness": )" + std::to_string(kPtoStiffness) + R"(, "damping": )" + std::to_string(kPtoDamping) + R"(}}],
+    "dt": )" + std::to_string(dt) + "}";
+}
+
+TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) {
+  const double omega = 1.1, amplitude = 0.1, T = 2 * kPi / omega;
+  const int per_period = 80;
+  Simulation sim(parseScene(scene(omega, amplitude, T / per_period), "rm3-like"));
+  auto& bodies = sim.hydro().bodies();
+  // The joint panel solve of both hulls where they float (world coordinates, CGs as reference).
+  std::vector<bem::MultiBodyHull> hulls;
+  for (const auto& b : bodies) {
+    bem::MultiBodyHull h;
+    h.name = b->name();
+    h.hull = b->hull();
+    const BodyState s = b->state();
+    for (auto& v : h.hull.vertices) v = s.pose.toWorld(v);
+    h.reference_point = s.pose.position;
+    h.mass.topLeftCorner<3, 3>() = b->mass() * Mat3::Identity();
+    const btVector3 inv = b->rigidBody()->getInvInertiaDiagLocal();
+    h.mass.bottomRightCorner<3, 3>() = Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal();
+    hulls.push_back(h);
+  }
+  bem::BemOptions o;
+  for (int i = 1; i <= 60; ++i) o.omega.push_back(0.07 * i);  // to 4.2 rad/s for the kernels
+  o.heading = {0.0};
+  o.lid = true;
+  o.drift = false;
+  const bem::MultiBodyBemResult fd = bem::solveMultiBody(hulls, o);
+  addCoupledHydrodynamics(sim.hydro(), {bodies[0].get(), bodies[1].get()}, fd);
+
+  // Frequency domain at the wave frequency (one more joint solve there): the 12 x 12 equations with the PTO's stiffness and damping across the two heaves.
+  bem::BemOptions one = o;
+  one.omega = {omega};
+  const bem::MultiBodyBemResult at = bem::solveMultiBody(hulls, one);
+  const Eigen::VectorXcd xi =
+      bem::solveCoupledMotion(at, 0, 0, bem::relativeDofMatrix(2, 0, 1, 2, kPtoStiffness),
+                              bem::relativeDofMatrix(2, 0, 1, 2, kPtoDamping));
+  const Complex float_fd = xi[2] * amplitude, spar_fd = xi[8] * amplitude, rel_fd = float_fd - spar_fd;
+
+  // Time domain: ramp and settle, then whole periods.
+  const BodyCoupling& pto = *sim.hydro().findCoupling("pto");
+  const double z_float0 = bodies[0]->state().pose.position.z(), z_spar0 = bodies[1]->state().pose.position.z();
+  for (int i = 0; i < per_period * 45; ++i) sim.step();
+  const int periods = 8, n = per_period * periods;
+  std::vector<double> zf, zs, xr;
+  double power = 0.0;
+  for (int i = 0; i < n; ++i) {
+    sim.step();
+    zf.push_back(bodies[0]->state().pose.position.z() - z_float0);
+    zs.push_back(bodies[1]->state().pose.position.z() - z_spar0);
+    xr.push_back(pto.channel("x_rel"));
+    power += pto.channel("power") / n;
+  }
+  const double af = std::abs(analyseHarmonicsAt(zf, periods).first);
+  const double as = std::abs(analyseHarmonicsAt(zs, periods).first);
+  const double ar = std::abs(analyseHarmonicsAt(xr, periods).first);
+  std::cout << "float heave: time domain " << af << " m, frequency domain " << std::abs(float_fd) << " m\n"
+            << "spar heave:  time domain " << as << " m, frequency domain " << std::abs(spar_fd) << " m\n"
+            << "relative:    time domain " << ar << " m, frequency domain " << std::abs(rel_fd) << " m\n"
+            << "mean power " << power << " W, 1/2 c w^2 |x_rel|^2 = "
+            << 0.5 * kPtoDamping * omega * omega * ar * ar << " W\n";
+  EXPECT_NEAR(af, std::abs(float_fd), 0.03 * std::abs(float_fd));
+  EXPECT_NEAR(as, std::abs(spar_fd), 0.03 * std::abs(spar_fd));
+  EXPECT_NEAR(ar, std::abs(rel_fd), 0.03 * std::abs(rel_fd));
+  EXPECT_NEAR(power, 0.5 * kPtoDamping * omega * omega * ar * ar, 0.03 * power);
+  // Not a trivially coupled case: the spar moves and the PTO works.
+  EXPECT_GT(as, 0.1 * af);
+  EXPECT_GT(ar, 0.1 * af);
+}
+
+}  // namespace
+}  // namespace bhydro
