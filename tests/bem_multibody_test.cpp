@@ -13,15 +13,15 @@ namespace bhydro::bem {
 namespace {
 
 // A vertical cylinder of radius 1 m and draft 1 m, coarse, with its CG 0.3 m below the water.
-MultiBodyHull cylinderAt(const std::string& name, const Vec3& where) {
+MultiBodyHull cylinderAt(const std::string& name, const Vec3& where, int around = 16) {
   CylinderSpec s;
   s.radius = 1.0;
   s.draft = 1.0;
   s.freeboard = 0.5;
-  s.circumferential = 16;
-  s.side_submerged = 3;
+  s.circumferential = around;
+  s.side_submerged = around * 3 / 16;
   s.side_above = 1;
-  s.bottom_rings = 2;
+  s.bottom_rings = around / 8;
   s.deck_rings = 1;
   MultiBodyHull h;
   h.name = name;
@@ -31,34 +31,52 @@ MultiBodyHull cylinderAt(const std::string& name, const Vec3& where) {
   return h;
 }
 
+// Panels around each cylinder in the close-bodies case. The reciprocity A_ab = A_ba^T holds for
+// the exact solution; the collocation solution departs from it by its discretisation error:
+// measured 1.2 % (w = 0.9) and 1.6 % (1.5) with 16 around, 0.40 % and 0.50 % with 32 around
+// (4 times the panels), so the bound is 2.5 % at the test's 16.
+const int kAround = 16;
+const double kReciprocity = 0.025;
+
 double relative(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) { return (a - b).norm() / b.norm(); }
+
+// The largest relative difference of body k's A, B and X (all headings) between a joint solve
+// and the body alone, over the frequencies.
+double differenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const MultiBodyBemResult& alone) {
+  double worst = 0.0;
+  for (std::size_t w = 0; w < both.omega.size(); ++w) {
+    worst = std::max(worst, relative(both.block(both.added_mass[w], k, k), alone.added_mass[w]));
+    worst = std::max(worst, relative(both.block(both.damping[w], k, k), alone.damping[w]));
+    for (std::size_t h = 0; h < both.heading.size(); ++h)
+      worst = std::max(worst, (both.excitation[h][w].segment<6>(Eigen::Index(6 * k)) - alone.excitation[h][w]).norm() /
+                                  alone.excitation[h][w].norm());
+  }
+  return worst;
+}
 
 TEST(BemMultiBody, BodiesFiftyDiametersApartEqualEachAlone) {
   BemOptions o;
-  o.omega = {0.6, 1.0, 1.4};
+  o.omega = {0.4, 0.6};  // kR = 1.6 and 3.7 at R = 100 m
   o.heading = {0.0, kPi / 3};
   o.lid = true;
   const MultiBodyHull a = cylinderAt("a", Vec3(0, 0, 0)), b = cylinderAt("b", Vec3(100.0, 0, 0));  // 50 D
   const MultiBodyBemResult both = solveMultiBody({a, b}, o);
   const MultiBodyBemResult alone_a = solveMultiBody({a}, o), alone_b = solveMultiBody({b}, o);
-  double worst = 0.0;
-  for (std::size_t w = 0; w < o.omega.size(); ++w) {
-    for (std::size_t k = 0; k < 2; ++k) {
-      const MultiBodyBemResult& alone = k == 0 ? alone_a : alone_b;
-      const double ea = relative(both.block(both.added_mass[w], k, k), alone.added_mass[w]);
-      const double eb = relative(both.block(both.damping[w], k, k), alone.damping[w]);
-      double ex = 0.0;
-      for (std::size_t h = 0; h < o.heading.size(); ++h)
-        ex = std::max(ex, (both.excitation[h][w].segment<6>(Eigen::Index(6 * k)) - alone.excitation[h][w]).norm() /
-                              alone.excitation[h][w].norm());
-      worst = std::max({worst, ea, eb, ex});
-      EXPECT_LT(ea, 1e-3) << "A, body " << k << ", w = " << o.omega[w];
-      EXPECT_LT(eb, 1e-3) << "B, body " << k << ", w = " << o.omega[w];
-      EXPECT_LT(ex, 1e-3) << "X, body " << k << ", w = " << o.omega[w];
-    }
-  }
-  std::cout << "largest relative difference, 50 D apart vs alone: " << worst << "\n";
+  const double da = differenceFromAlone(both, 0, alone_a), db = differenceFromAlone(both, 1, alone_b);
+  std::cout << "50 D apart vs alone, w = 0.4, 0.6: largest relative difference " << std::max(da, db) << "\n";
+  EXPECT_LT(da, 1e-3);
+  EXPECT_LT(db, 1e-3);
   EXPECT_LT(relative(both.block(both.added_mass_inf, 0, 0), alone_a.added_mass_inf), 1e-3);
+  // In shorter waves each body's scattered wave still reaches the other at 50 D (it decays only
+  // like (k R)^-1/2): a real interaction, which falls as the bodies move apart.
+  BemOptions shorter = o;
+  shorter.omega = {1.4};
+  const MultiBodyHull far_b = cylinderAt("b", Vec3(400.0, 0, 0));
+  const double at_100 = differenceFromAlone(solveMultiBody({a, b}, shorter), 0, solveMultiBody({a}, shorter));
+  const double at_400 = differenceFromAlone(solveMultiBody({a, far_b}, shorter), 0, solveMultiBody({a}, shorter));
+  std::cout << "w = 1.4: difference from alone " << at_100 << " at 100 m, " << at_400 << " at 400 m\n";
+  EXPECT_LT(at_100, 0.03);
+  EXPECT_LT(at_400, 0.7 * at_100);
 }
 
 TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
@@ -68,7 +86,7 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
   o.lid = true;
   // Two cylinders 3 m apart (a 1 m gap), the second off the x axis: no symmetry plane shared.
   const MultiBodyBemResult r =
-      solveMultiBody({cylinderAt("a", Vec3(0, 0, 0)), cylinderAt("b", Vec3(2.4, 1.8, 0))}, o);
+      solveMultiBody({cylinderAt("a", Vec3(0, 0, 0), kAround), cylinderAt("b", Vec3(2.4, 1.8, 0), kAround)}, o);
   ASSERT_EQ(r.added_mass[0].rows(), 12);
   for (std::size_t w = 0; w < o.omega.size(); ++w) {
     const double omega = o.omega[w], k = omega * omega / o.gravity;
@@ -76,8 +94,8 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
     const Eigen::MatrixXd& B = r.damping[w];
     // The interaction blocks are large enough to matter, and A_ab = A_ba^T.
     EXPECT_GT(r.block(A, 0, 1).norm(), 0.02 * r.block(A, 0, 0).norm());
-    EXPECT_LT((r.block(A, 0, 1) - r.block(A, 1, 0).transpose()).norm(), 1e-3 * r.block(A, 0, 1).norm());
-    EXPECT_LT((r.block(B, 0, 1) - r.block(B, 1, 0).transpose()).norm(), 1e-3 * r.block(B, 0, 1).norm());
+    EXPECT_LT((r.block(A, 0, 1) - r.block(A, 1, 0).transpose()).norm(), kReciprocity * r.block(A, 0, 1).norm());
+    EXPECT_LT((r.block(B, 0, 1) - r.block(B, 1, 0).transpose()).norm(), kReciprocity * r.block(B, 0, 1).norm());
     // Haskind per body: the diffraction excitation against the radiation potentials.
     for (std::size_t h = 0; h < o.heading.size(); h += 5)
       for (std::size_t body = 0; body < 2; ++body) {
@@ -85,15 +103,15 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
         const Eigen::VectorXcd xh = r.haskind[h][w].segment<6>(Eigen::Index(6 * body));
         EXPECT_LT((x - xh).norm(), 0.01 * x.norm()) << "body " << body << ", heading " << o.heading[h];
       }
-    // Energy: B = (k w / (2 pi rho g^2)) int_0^2pi Re(X X^H) dbeta in deep water (Newman 1976;
-    // Falnes 2002, eq. 5.146 with J = rho g^2 / 4w), summed over the bodies' DOFs.
+    // Energy: B = (w^3 / (4 pi rho g^3)) int_0^2pi Re(X X^H) dbeta in deep water (Newman 1977,
+    // eq. 6.180, for the matrix of several bodies' modes), summed over the bodies' DOFs.
     Eigen::MatrixXd far = Eigen::MatrixXd::Zero(12, 12);
     const double dbeta = 2 * kPi / o.heading.size();
     for (std::size_t h = 0; h < o.heading.size(); ++h) {
       const Eigen::VectorXcd& x = r.excitation[h][w];
       far += (x * x.adjoint()).real() * dbeta;
     }
-    far *= k * omega / (2 * kPi * o.density * o.gravity * o.gravity);
+    far *= k * omega / (4 * kPi * o.density * o.gravity * o.gravity);
     EXPECT_NEAR(far.trace(), B.trace(), 0.02 * B.trace()) << "w = " << omega;
     for (int body = 0; body < 2; ++body) {
       const int i = 6 * body + 2;  // heave
