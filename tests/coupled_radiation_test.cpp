@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <iostream>
 
 #include "bhydro/bem_multibody.h"
@@ -18,13 +19,13 @@
 namespace bhydro {
 namespace {
 
-// Float: ring of radii 1.5 m and 4 m, draft 1.5 m; spar: cylinder of radius 1 m, draft 8 m.
+// Float: ring of radii 2 m and 4 m, draft 1.5 m; spar: cylinder of radius 1 m, draft 8 m.
 // Coarse panels so the whole check runs in seconds.
-const char* kFloat = R"({"generator": "annulus", "inner_radius": 1.5, "outer_radius": 4, "draft": 1.5, "freeboard": 1,
+const char* kFloat = R"({"generator": "annulus", "inner_radius": 2, "outer_radius": 4, "draft": 1.5, "freeboard": 1,
                          "circumferential": 16, "side_submerged": 2, "side_above": 1, "radial": 2})";
 const char* kSpar = R"({"generator": "cylinder", "radius": 1, "draft": 8, "freeboard": 2, "circumferential": 12,
                         "side_submerged": 6, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
-const double kFloatMass = 1025.0 * kPi * (16.0 - 2.25) * 1.5;  // floats at its design draft
+const double kFloatMass = 1025.0 * kPi * (16.0 - 4.0) * 1.5;  // floats at its design draft
 const double kSparMass = 1025.0 * kPi * 8.0;
 const double kPtoDamping = 1.5e5, kPtoStiffness = 2.0e4;  // N s/m, N/m
 
@@ -41,14 +42,11 @@ std::string scene(double omega, double amplitude, double dt) {
     "dt": )" + std::to_string(dt) + "}";
 }
 
-TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) {
-  const double omega = 1.1, amplitude = 0.1, T = 2 * kPi / omega;
-  const int per_period = 80;
-  Simulation sim(parseScene(scene(omega, amplitude, T / per_period), "rm3-like"));
-  auto& bodies = sim.hydro().bodies();
-  // The joint panel solve of both hulls where they float (world coordinates, CGs as reference).
+// The scene's hulls where they float (world coordinates, CGs as reference points, the mass and
+// inertia Bullet integrates): the input of the joint panel solve.
+std::vector<bem::MultiBodyHull> hullsOf(Simulation& sim) {
   std::vector<bem::MultiBodyHull> hulls;
-  for (const auto& b : bodies) {
+  for (const auto& b : sim.hydro().bodies()) {
     bem::MultiBodyHull h;
     h.name = b->name();
     h.hull = b->hull();
@@ -60,18 +58,33 @@ TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) 
     h.mass.bottomRightCorner<3, 3>() = Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal();
     hulls.push_back(h);
   }
+  return hulls;
+}
+
+TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) {
+  const double omega = 1.4, amplitude = 0.1, T = 2 * kPi / omega;
+  const int per_period = 80;
+  Simulation sim(parseScene(scene(omega, amplitude, T / per_period), "rm3-like"));
+  auto& bodies = sim.hydro().bodies();
+  const std::vector<bem::MultiBodyHull> hulls = hullsOf(sim);
   bem::BemOptions o;
   for (int i = 1; i <= 60; ++i) o.omega.push_back(0.07 * i);  // to 4.2 rad/s for the kernels
   o.heading = {0.0};
   o.lid = true;
   o.drift = false;
   const bem::MultiBodyBemResult fd = bem::solveMultiBody(hulls, o);
-  addCoupledHydrodynamics(sim.hydro(), {bodies[0].get(), bodies[1].get()}, fd);
+  CoupledHydrodynamicsOptions copts;
+  if (std::getenv("DIAG_NONE")) copts.radiation = "none";
+  addCoupledHydrodynamics(sim.hydro(), {bodies[0].get(), bodies[1].get()}, fd, copts);
 
   // Frequency domain at the wave frequency (one more joint solve there): the 12 x 12 equations with the PTO's stiffness and damping across the two heaves.
   bem::BemOptions one = o;
   one.omega = {omega};
-  const bem::MultiBodyBemResult at = bem::solveMultiBody(hulls, one);
+  bem::MultiBodyBemResult at = bem::solveMultiBody(hulls, one);
+  if (std::getenv("DIAG_NONE")) {
+    at.added_mass[0] = at.added_mass_inf;
+    at.damping[0].setZero();
+  }
   const Eigen::VectorXcd xi =
       bem::solveCoupledMotion(at, 0, 0, bem::relativeDofMatrix(2, 0, 1, 2, kPtoStiffness),
                               bem::relativeDofMatrix(2, 0, 1, 2, kPtoDamping));
@@ -80,7 +93,8 @@ TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) 
   // Time domain: ramp and settle, then whole periods.
   const BodyCoupling& pto = *sim.hydro().findCoupling("pto");
   const double z_float0 = bodies[0]->state().pose.position.z(), z_spar0 = bodies[1]->state().pose.position.z();
-  for (int i = 0; i < per_period * 45; ++i) sim.step();
+  const int settle = std::getenv("DIAG_SETTLE") ? std::atoi(std::getenv("DIAG_SETTLE")) : 45;
+  for (int i = 0; i < per_period * settle; ++i) sim.step();
   const int periods = 8, n = per_period * periods;
   std::vector<double> zf, zs, xr;
   double power = 0.0;
@@ -106,6 +120,36 @@ TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) 
   // Not a trivially coupled case: the spar moves and the PTO works.
   EXPECT_GT(as, 0.1 * af);
   EXPECT_GT(ar, 0.1 * af);
+}
+
+// The power curve of the frequency-domain 12 x 12 solution (docs/wec-point-absorber.md): mean
+// power per unit wave amplitude squared, P = 1/2 c w^2 |xi_float - xi_spar|^2, which no heaving
+// axisymmetric system can exceed: P <= J / k = rho g^3 / (4 w^3) in deep water (Budal & Falnes
+// 1975; Evans 1976: a heaving axisymmetric absorber's capture width is at most lambda / 2 pi).
+TEST(CoupledRadiation, PowerCurveStaysBelowTheHeaveAbsorptionLimit) {
+  Simulation sim(parseScene(scene(1.0, 0.1, 0.05), "rm3-like"));
+  bem::BemOptions o;
+  for (double period = 3.0; period <= 12.01; period += 1.0) o.omega.insert(o.omega.begin(), 2 * kPi / period);
+  o.heading = {0.0};
+  o.lid = true;
+  o.drift = false;
+  o.compute_limits = false;
+  const bem::MultiBodyBemResult r = bem::solveMultiBody(hullsOf(sim), o);
+  std::cout << "period (s) | mean power per A^2 (kW/m^2) | limit rho g^3 / 4 w^3 (kW/m^2) | |x_rel| / A\n";
+  double best = 0.0;
+  for (std::size_t w = r.omega.size(); w-- > 0;) {
+    const double omega = r.omega[w];
+    const Eigen::VectorXcd xi = bem::solveCoupledMotion(r, w, 0, bem::relativeDofMatrix(2, 0, 1, 2, kPtoStiffness),
+                                                        bem::relativeDofMatrix(2, 0, 1, 2, kPtoDamping));
+    const double rel = std::abs(xi[2] - xi[8]);
+    const double power = 0.5 * kPtoDamping * omega * omega * rel * rel;
+    const double limit = 1025.0 * 9.81 * 9.81 * 9.81 / (4 * omega * omega * omega);
+    std::cout << 2 * kPi / omega << " | " << power / 1e3 << " | " << limit / 1e3 << " | " << rel << "\n";
+    EXPECT_GT(power, 0.0);
+    EXPECT_LT(power, limit) << "T = " << 2 * kPi / omega << " s";
+    best = std::max(best, power / limit);
+  }
+  EXPECT_GT(best, 0.05);  // the PTO does absorb a fair share somewhere
 }
 
 }  // namespace

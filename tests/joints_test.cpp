@@ -4,12 +4,15 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 #include <string>
 
 #include "bhydro/csv_recorder.h"
 #include "bhydro/error.h"
+#include "bhydro/rao_analysis.h"
 #include "bhydro/scene.h"
 #include "bhydro/spectral_analysis.h"
+#include "test_support.h"
 
 namespace bhydro {
 namespace {
@@ -56,6 +59,8 @@ TEST(Joints, HingeKeepsAnchorPointsTogetherOverA100sWaveRun) {
     misalignment = std::max(misalignment, (a.pose.orientation * axis_a).cross(b.pose.orientation * axis_b).norm());
     hinge_angle = std::max(hinge_angle, std::abs(relativeRotation(a, b, rest).dot(axis_a)));
   }
+  std::cout << "hinge over 100 s: anchor gap " << gap << " m, axis misalignment " << misalignment
+            << " rad, largest hinge angle " << hinge_angle << " rad\n";
   EXPECT_LT(gap, 1e-6);
   EXPECT_LT(misalignment, 1e-6);
   // The hinge is free about its axis: the wave folds the pair (not a test that passes locked).
@@ -83,6 +88,8 @@ TEST(Joints, SliderKeepsItsAxis) {
     slide = std::max(slide, std::abs(d.dot(n)));
     rotation = std::max(rotation, relativeRotation(a, b, rest).norm());
   }
+  std::cout << "slider over 60 s: offset across the axis " << offset << " m, relative rotation " << rotation
+            << " rad, largest slide " << slide << " m\n";
   EXPECT_LT(offset, 1e-6);
   EXPECT_LT(rotation, 1e-6);
   EXPECT_GT(slide, 1e-3);  // free along the axis
@@ -102,7 +109,7 @@ std::string ptoScene(double omega, double duration) {
 
 TEST(Joints, MeanPtoPowerIsHalfCOmegaSquaredXRelSquared) {
   const double omega = 1.6, T = 2 * kPi / omega, c = 20000.0;
-  SceneDef scene = parseScene(ptoScene(omega, 0), "pto");
+  SceneDef scene = parseScene(ptoScene(omega, 100), "pto");
   scene.dt = T / 200.0;  // whole periods of samples
   Simulation sim(scene);
   const BodyCoupling& pto = *sim.hydro().findCoupling("pto");
@@ -117,11 +124,32 @@ TEST(Joints, MeanPtoPowerIsHalfCOmegaSquaredXRelSquared) {
   }
   const double amplitude = std::abs(analyseHarmonicsAt(x, 8).first);
   ASSERT_GT(amplitude, 0.05);
+  std::cout << "mean PTO power " << power << " W, 1/2 c w^2 |x|^2 = " << 0.5 * c * omega * omega * amplitude * amplitude
+            << " W; energy " << pto.channel("energy") - energy0 << " J, work " << pto.channel("work") - work0 << " J\n";
   EXPECT_NEAR(power, 0.5 * c * omega * omega * amplitude * amplitude, 0.03 * power);
   // Energy absorbed (sum of P dt) = the damper's work on the body, over whole periods.
   const double energy = pto.channel("energy") - energy0, work = pto.channel("work") - work0;
   EXPECT_NEAR(energy, power * n * scene.dt, 1e-9 * energy);
   EXPECT_NEAR(work, energy, 2e-3 * energy);
+}
+
+TEST(Joints, RaoAnalysisReportsTheMeanPtoPower) {
+  RaoSettings settings;
+  settings.omega = {1.2, 2.0};
+  settings.amplitude = 0.3;
+  settings.periods = 6;
+  settings.settle_periods = 12;
+  settings.threads = 1;
+  const RaoResult r = runRaoAnalysis(parseScene(ptoScene(1.0, 10), "pto-rao"), settings);
+  ASSERT_EQ(r.joints.size(), 1u);
+  EXPECT_EQ(r.joints[0].name, "pto");
+  for (std::size_t i = 0; i < settings.omega.size(); ++i) {
+    const double w = settings.omega[i], x = r.joints[0].x_rel_amplitude[i];
+    EXPECT_GT(x, 0.05);
+    // x_rel is the heave here: the body's own first harmonic.
+    EXPECT_NEAR(x, r.bodies[0].motion.first_amplitude[i][2], 0.01 * x);
+    EXPECT_NEAR(r.joints[0].mean_power[i], 0.5 * 20000.0 * w * w * x * x, 0.03 * r.joints[0].mean_power[i]);
+  }
 }
 
 TEST(Joints, PtoForcesAreEqualAndOppositeAndInTheCsv) {
@@ -141,6 +169,15 @@ TEST(Joints, PtoForcesAreEqualAndOppositeAndInTheCsv) {
   EXPECT_GT(on_a.moment.norm(), 1.0);
   EXPECT_LT((on_a.moment + on_b.moment).norm(), 1e-9 * on_a.moment.norm());
   EXPECT_GT(sim.hydro().findCoupling("flap")->channel("power"), 0.0);
+}
+
+// The point absorber of docs/wec-point-absorber.md loads and runs (its PTO absorbs power).
+TEST(Joints, TheWecExampleSceneRuns) {
+  Simulation sim(loadScene(test::sourcePath("docs/examples/wec_point_absorber.json")));
+  for (int i = 0; i < 400; ++i) sim.step();
+  const BodyCoupling* pto = sim.hydro().findCoupling("pto");
+  ASSERT_NE(pto, nullptr);
+  EXPECT_GT(pto->channel("energy"), 0.0);
 }
 
 TEST(Joints, BadJointsAreClearErrors) {
