@@ -14,6 +14,7 @@
 #include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
+#include "bhydro/joints.h"
 #include "bhydro/quadratic_velocity_model.h"
 #include "bhydro/spring_models.h"
 
@@ -27,7 +28,7 @@ namespace bhydro {
 // A mesh file (path) or a generator with its numeric parameters.
 struct MeshSourceDef {
   std::string path;                       // resolved path of a mesh file, or empty
-  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley"
+  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley", "annulus"
   std::map<std::string, double> params;   // generator parameters
   // A mesh given in body coordinates (e.g. about its CG) placed in the mesh frame the rest of the
   // body refers to: x' = translate + R(rotate_deg) (scale x), R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -187,6 +188,7 @@ struct SceneDef {
   WavesDef waves;
   std::vector<BodySceneDef> bodies;
   std::vector<StaticSceneDef> statics;
+  std::vector<JointDef> joints;          // between bodies or a body and the world (bhydro/joints.h)
   double dt = 0.01;                      // s, Bullet substep
   double duration = 10.0;                // s
   double output_interval = 0.0;          // s, CSV row spacing (0: every step)

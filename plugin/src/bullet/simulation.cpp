@@ -55,6 +55,8 @@ const std::map<std::string, std::set<std::string>>& generatorParameters() {
       {"sphere", {"radius", "n_lat", "n_lon"}},
       {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
       {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
+      {"annulus", {"inner_radius", "outer_radius", "draft", "freeboard", "circumferential", "side_submerged",
+                   "side_above", "radial"}},
   };
   return known;
 }
@@ -67,10 +69,13 @@ namespace {
 void checkGeneratorParameters(const MeshSourceDef& m) {
   const auto& known = generatorParameters();
   const auto it = known.find(m.generator);
-  if (it == known.end())
-    throw Error("unknown mesh generator '" + m.generator +
-                "' (known: cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
-  static const std::set<std::string> lengths = {"radius", "draft", "freeboard", "length", "beam"};
+  if (it == known.end()) {
+    std::string names;
+    for (const auto& [name, parameters] : known) names += (names.empty() ? "" : ", ") + name;
+    throw Error("unknown mesh generator '" + m.generator + "' (known: " + names + ")");
+  }
+  static const std::set<std::string> lengths = {"radius", "draft", "freeboard", "length", "beam", "inner_radius",
+                                                "outer_radius"};
   for (const auto& [key, value] : m.params) {
     if (!it->second.count(key)) {
       std::string list;
@@ -105,6 +110,11 @@ void checkGeneratorParameters(const MeshSourceDef& m) {
     triangles = 2.0 * n("circumferential", d.circumferential) *
                 (n("side_submerged", d.side_submerged) + n("side_above", d.side_above) +
                  n("bottom_rings", d.bottom_rings) + n("deck_rings", d.deck_rings));
+  }
+  if (m.generator == "annulus") {
+    const AnnulusSpec d;
+    triangles = 4.0 * n("circumferential", d.circumferential) *
+                (n("side_submerged", d.side_submerged) + n("side_above", d.side_above) + n("radial", d.radial));
   }
   if (triangles > double(limits::kMaxMeshTriangles)) {
     std::ostringstream s;
@@ -165,6 +175,18 @@ TriangleMesh buildUntransformedMesh(const MeshSourceDef& m) {
     s.bottom_rings = iparam(m, "bottom_rings", s.bottom_rings);
     s.deck_rings = iparam(m, "deck_rings", s.deck_rings);
     return makeVerticalCylinder(s);
+  }
+  if (m.generator == "annulus") {
+    AnnulusSpec s;
+    s.inner_radius = param(m, "inner_radius", s.inner_radius);
+    s.outer_radius = param(m, "outer_radius", s.outer_radius);
+    s.draft = param(m, "draft", s.draft);
+    s.freeboard = param(m, "freeboard", s.freeboard);
+    s.circumferential = iparam(m, "circumferential", s.circumferential);
+    s.side_submerged = iparam(m, "side_submerged", s.side_submerged);
+    s.side_above = iparam(m, "side_above", s.side_above);
+    s.radial = iparam(m, "radial", s.radial);
+    return makeAnnularCylinder(s);
   }
   if (m.generator == "sphere")
     return makeSphere(param(m, "radius", 1.0), iparam(m, "n_lat", 16), iparam(m, "n_lon", 32));
@@ -616,6 +638,9 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
       }
     }
   }
+
+  for (std::size_t i = 0; i < scene_.joints.size(); ++i)
+    addJoint(*hydro_, scene_.joints[i], "scene '" + scene_.source + "': joints[" + std::to_string(i) + "]");
 
   for (const auto& s : scene_.statics) {
     StaticBody sb;
