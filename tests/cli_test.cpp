@@ -18,15 +18,7 @@ using test::runCli;
 using test::scratchDir;
 using test::writeFile;
 
-bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
-
-#define EXPECT_FAILS_WITH(result, text)                                     \
-  do {                                                                      \
-    const auto r_ = (result);                                               \
-    EXPECT_NE(r_.exit_code, 0) << r_.output;                                \
-    EXPECT_TRUE(contains(r_.output, text)) << "output: " << r_.output;      \
-    EXPECT_FALSE(contains(r_.output, "Segmentation")) << r_.output;         \
-  } while (0)
+using test::contains;
 
 std::string boxObj(const std::string& dir, const std::string& name, double lift = 0.0) {
   TriangleMesh box = makeBox(4, 2, 1, 1, 2, 2, 2);

@@ -21,4 +21,15 @@ struct CommandResult {
 // Runs `bhydro ARGS` through the shell, capturing its output.
 CommandResult runCli(const std::string& args);
 
+inline bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
+
 }  // namespace bhydro::test
+
+// A command that must fail clearly: non-zero exit, `text` in its output, no crash.
+#define EXPECT_FAILS_WITH(result, text)                                                  \
+  do {                                                                                   \
+    const auto r_ = (result);                                                            \
+    EXPECT_NE(r_.exit_code, 0) << r_.output;                                             \
+    EXPECT_TRUE(::bhydro::test::contains(r_.output, text)) << "output: " << r_.output;   \
+    EXPECT_FALSE(::bhydro::test::contains(r_.output, "Segmentation")) << r_.output;      \
+  } while (0)
