@@ -1,6 +1,8 @@
 // Time series of a simulation as CSV: time, then per body NAME.x, .y, .z (CG, m), .roll, .pitch,
 // .yaw (rad, docs/conventions.md), .vx, .vy, .vz (m/s), .wx, .wy, .wz (rad/s, world axes), and
-// per force component NAME.COMPONENT.fx, .fy, .fz, .mx, .my, .mz (N, N m; world axes, about the CG).
+// per force component NAME.COMPONENT.fx, .fy, .fz, .mx, .my, .mz (N, N m; world axes, about the CG),
+// then each force model's own channels NAME.CHANNEL (ForceModel::channelNames(), e.g. a
+// compartment's NAME.hold.volume).
 #pragma once
 
 #include <ostream>

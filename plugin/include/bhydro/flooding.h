@@ -94,6 +94,11 @@ class FloodingModel : public ForceModel {
   std::string name() const override { return "flooding"; }
   Wrench compute(const ForceContext& context) override;
   void endStep(const ForceContext& context_at_end) override;
+  // CSV channels: COMPARTMENT.volume (m^3), COMPARTMENT.level (m, world z), OPENING.flow (m^3/s,
+  // positive into `from`) for every declared opening and edge, and with damage enabled
+  // damage.holes (holes opened so far) and damage.flow (m^3/s, their summed flow into the body).
+  std::vector<std::string> channelNames() const override;
+  void channelValues(std::vector<double>& out) const override;
 
   const FloodingDef& definition() const;
   std::size_t compartmentCount() const;
@@ -101,6 +106,12 @@ class FloodingModel : public ForceModel {
   std::size_t openingCount() const;              // orifices then edges, holes appended
   const std::string& openingName(std::size_t i) const;
   double openingFlow(std::size_t i) const;       // m^3/s over the last substep, positive into `from`
+  double compartmentCapacity(std::size_t i) const;  // m^3 of water that fits: permeability * volume
+  double freeSurfaceArea(std::size_t i) const;   // m^2, of its water at the last solved pose
+  double waterVolume() const;                    // m^3, in all compartments
+  double seaInflowVolume() const;                // m^3 that came in from the sea since the start (net)
+  // Sets compartment i's water (m^3) directly (analysis tools, tests); no flow is recorded.
+  void setWaterVolume(std::size_t i, double volume);
 
   // Opens a hole to the sea at `point` (mesh coordinates) into the compartment that contains it.
   // Returns the new opening's index, or -1 when the point lies in no compartment.
@@ -111,6 +122,7 @@ class FloodingModel : public ForceModel {
   TriangleMesh waterMesh(std::size_t i, const Pose& body_pose) const;
 
  private:
+  int addHole(int compartment, const Vec3& point_body, double area, double time, double discharge_coefficient);
   struct Impl;
   Impl* impl_;
 };

@@ -26,6 +26,9 @@ CsvRecorder::CsvRecorder(const HydroWorld& world) : world_(world) {
     components_.push_back(componentNames(*b));
     for (const auto& c : components_.back())
       for (const char* w : wrench) columns_.push_back(b->name() + "." + c + "." + w);
+    // The models' own channels (a compartment's volume and level, an opening's flow, ...).
+    for (const auto& m : b->forceModels())
+      for (const auto& channel : m->channelNames()) columns_.push_back(b->name() + "." + channel);
   }
 }
 
@@ -54,6 +57,7 @@ std::vector<double> CsvRecorder::row() const {
       for (int i = 0; i < 3; ++i) r.push_back(w.force[i]);
       for (int i = 0; i < 3; ++i) r.push_back(w.moment[i]);
     }
+    for (const auto& m : b.forceModels()) m->channelValues(r);
   }
   return r;
 }

@@ -24,6 +24,7 @@ class Field {
   }
   const json& value() const { return value_; }
   const std::string& path() const { return path_; }
+  const std::string& source() const { return source_; }
 
   void requireObject() const {
     if (!value_.is_object()) fail("must be an object");
@@ -273,10 +274,109 @@ BodyForcesDef parseForces(const Field& f) {
   return d;
 }
 
+// A name that becomes part of CSV column names.
+std::string columnName(const Field& f) {
+  const std::string name = f.string();
+  if (name.empty() || name.find_first_of(",.\" \t") != std::string::npos)
+    f.fail("must be non-empty without spaces, commas, dots or quotes (it names CSV columns), got '" + name + "'");
+  return name;
+}
+
+// An axis-aligned box between two corners (mesh coordinates): 8 vertices, 12 outward triangles.
+TriangleMesh boxBetween(const Field& f) {
+  f.allowOnly({"min", "max"});
+  if (!f.has("min") || !f.has("max")) f.fail("needs \"min\" and \"max\" corners [x, y, z] (m)");
+  const Vec3 lo = f["min"].vec3(), hi = f["max"].vec3();
+  if (!((hi - lo).array() > 0.0).all()) f["max"].fail("must exceed \"min\" in x, y and z");
+  TriangleMesh m;
+  for (int i = 0; i < 8; ++i) m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  m.triangles = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                 {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+  m.name = "box " + f.path();
+  return m;
+}
+
+// Body keys "compartments", "openings", "edges" and "damage" (docs/scene-format.md). Types are
+// checked here; values (ranges, geometry) by FloodingDef::validate, for scenes and C++ alike.
+void parseFlooding(const Field& f, const std::string& base_dir, FloodingDef& d) {
+  if (f.has("compartments")) {
+    const Field list = f["compartments"];
+    for (std::size_t i = 0; i < list.arraySize(); ++i) {
+      const Field c = list.at(i);
+      c.allowOnly({"name", "mesh", "box", "offset", "permeability", "water_volume", "vented", "air_pressure"});
+      CompartmentDef def;
+      if (!c.has("name")) c.fail("needs a \"name\"");
+      def.name = columnName(c["name"]);
+      if (c.has("mesh") == c.has("box")) c.fail("needs one of \"mesh\" (a file or a generator) or \"box\" {min, max}");
+      if (c.has("box")) {
+        def.mesh = boxBetween(c["box"]);
+      } else {
+        try {
+          def.mesh = buildMesh(parseMeshSource(c["mesh"], base_dir));
+        } catch (const Error& e) {
+          c["mesh"].fail(std::string("cannot be built: ") + e.what());
+        }
+      }
+      if (c.has("offset")) def.mesh.translate(c["offset"].vec3());
+      if (c.has("permeability")) def.permeability = c["permeability"].number();
+      if (c.has("water_volume")) def.water_volume = c["water_volume"].number();
+      if (c.has("vented")) def.vented = c["vented"].boolean();
+      if (c.has("air_pressure")) def.air_pressure = c["air_pressure"].number();
+      d.compartments.push_back(std::move(def));
+    }
+  }
+  if (f.has("openings")) {
+    const Field list = f["openings"];
+    for (std::size_t i = 0; i < list.arraySize(); ++i) {
+      const Field o = list.at(i);
+      o.allowOnly({"name", "from", "to", "position", "area", "discharge_coefficient", "height", "opens_at", "closes_at"});
+      OpeningDef def;
+      for (const char* key : {"name", "from", "position", "area"})
+        if (!o.has(key)) o.fail(std::string("needs \"") + key + "\"");
+      def.name = columnName(o["name"]);
+      def.from = o["from"].string();
+      if (o.has("to")) def.to = o["to"].string();
+      def.position = o["position"].vec3();
+      def.area = o["area"].number();
+      if (o.has("discharge_coefficient")) def.discharge_coefficient = o["discharge_coefficient"].number();
+      if (o.has("height")) def.height = o["height"].number();
+      if (o.has("opens_at")) def.opens_at = o["opens_at"].number();
+      if (o.has("closes_at")) def.closes_at = o["closes_at"].number();
+      d.openings.push_back(std::move(def));
+    }
+  }
+  if (f.has("edges")) {
+    const Field list = f["edges"];
+    for (std::size_t i = 0; i < list.arraySize(); ++i) {
+      const Field e = list.at(i);
+      e.allowOnly({"name", "from", "to", "a", "b", "discharge_coefficient"});
+      WeirEdgeDef def;
+      for (const char* key : {"name", "from", "a", "b"})
+        if (!e.has(key)) e.fail(std::string("needs \"") + key + "\"");
+      def.name = columnName(e["name"]);
+      def.from = e["from"].string();
+      if (e.has("to")) def.to = e["to"].string();
+      def.a = e["a"].vec3();
+      def.b = e["b"].vec3();
+      if (e.has("discharge_coefficient")) def.discharge_coefficient = e["discharge_coefficient"].number();
+      d.edges.push_back(std::move(def));
+    }
+  }
+  if (f.has("damage")) {
+    const Field g = f["damage"];
+    g.allowOnly({"impulse_threshold", "hole_area", "discharge_coefficient"});
+    if (!g.has("impulse_threshold") || !g.has("hole_area")) g.fail("needs \"impulse_threshold\" (N s) and \"hole_area\" (m^2)");
+    d.damage.enabled = true;
+    d.damage.impulse_threshold = g["impulse_threshold"].number();
+    d.damage.hole_area = g["hole_area"].number();
+    if (g.has("discharge_coefficient")) d.damage.discharge_coefficient = g["discharge_coefficient"].number();
+  }
+}
+
 BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t index) {
   f.allowOnly({"name", "mesh", "position", "orientation_deg", "mass", "cg", "gyration", "inertia", "velocity",
                "angular_velocity", "forces", "database", "dofs", "springs", "color", "collisions", "friction", "restitution",
-               "damping"});
+               "damping", "compartments", "openings", "edges", "damage"});
   BodySceneDef b;
   b.name = f.has("name") ? f["name"].string() : "body" + std::to_string(index);
   if (b.name.empty() || b.name.find_first_of(",.\" \t") != std::string::npos)
@@ -344,6 +444,16 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
     d.allowOnly({"linear", "angular"});
     if (d.has("linear")) b.linear_damping = d["linear"].fraction();
     if (d.has("angular")) b.angular_damping = d["angular"].fraction();
+  }
+  parseFlooding(f, base_dir, b.flooding);
+  if (!b.flooding.empty() || !b.flooding.openings.empty() || !b.flooding.edges.empty() || b.flooding.damage.enabled) {
+    TriangleMesh hull;
+    try {
+      hull = buildMesh(b.mesh);
+    } catch (const Error& e) {
+      f["mesh"].fail(std::string("cannot be built: ") + e.what());
+    }
+    b.flooding.validate(hull, "scene '" + f.source() + "': " + f.path());
   }
   return b;
 }

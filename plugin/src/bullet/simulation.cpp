@@ -406,6 +406,10 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     if (b.forces.wind)
       fb.addForceModel(std::make_unique<WindModel>(scene_.wind, scene_.air_density, b.forces.wind_coefficients,
                                                    b.forces.wind_areas));
+    // The weight of the water in its compartments and the flows through its openings
+    // (docs/theory-flooding.md).
+    if (!b.flooding.empty())
+      fb.addForceModel(std::make_unique<FloodingModel>(b.flooding, fb.meshToBody(), rho, g));
     for (const auto& sp : b.springs) {
       const BodyState st = fb.state();
       if (sp.point_to_point) {
