@@ -67,6 +67,57 @@ TEST(StabilityCli, IntactBargeCurveCriteriaAndPlot) {
   EXPECT_GT(std::filesystem::file_size(dir + "/gz.png"), 1000u);
 }
 
+// The 20 x 6 x 3 m barge of issue 10 at 1 m draft with a full-breadth midship compartment
+// (holed at the side below water), a half-breadth one forward and a store aft whose vent to the
+// sea is 1 m above the waterline on the -y side.
+std::string damagedBargeScene(const std::string& dir) {
+  return writeFile(dir + "/damaged.json", R"({"bodies": [{"name": "barge",
+    "mesh": {"generator": "box", "length": 20, "beam": 6, "draft": 1, "freeboard": 2, "nx": 4, "ny": 4, "nz": 4},
+    "mass": 123000, "cg": [0, 0, 0.5],
+    "compartments": [
+      {"name": "mid", "box": {"min": [-2, -3, -1], "max": [2, 3, 2]}},
+      {"name": "side", "box": {"min": [4, 0, -1], "max": [8, 3, 2]}},
+      {"name": "store", "box": {"min": [-8, -3, 0], "max": [-4, -1, 2]}}],
+    "openings": [
+      {"name": "breach", "from": "mid", "position": [0, -3, -0.5], "area": 0.2},
+      {"name": "vent", "from": "store", "position": [-6, -3, 1], "area": 0.05}]}]})");
+}
+
+TEST(StabilityCli, DamagedBargeLostBuoyancyAddedWeightAndDownflooding) {
+  const std::string dir = scratchDir("stability_cli_damaged");
+  const std::string scene = damagedBargeScene(dir);
+  auto run = [&](const std::string& args, const std::string& name) {
+    const auto r = runCli("stability " + scene + " --body barge --no-plot " + args + " --out " + dir + "/" + name);
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+    return readJson(dir + "/" + name);
+  };
+  // Intact: the vent immerses at atan(1 / 3) = 18.43 deg (the box heels about its waterplane centre).
+  const auto intact = run("--heel 0:40:1", "intact.json");
+  EXPECT_EQ(intact["method"], "intact");
+  EXPECT_NEAR(intact["downflooding_angle_deg"].get<double>(), std::atan(1.0 / 3.0) * 180 / kPi, 0.05);
+  EXPECT_EQ(intact["downflooding_opening"], "vent");
+  EXPECT_EQ(intact["criteria"][1]["name"], "area 0-downflooding angle");
+  // Full-breadth compartment open to the sea: draft 1 x 20 / 16 = 1.25 m.
+  const auto mid = run("--flooded mid --heel 0:30:5", "mid.json");
+  EXPECT_NEAR(1.0 + mid["equilibrium"]["sinkage"].get<double>(), 1.25, 1e-6);
+  EXPECT_NEAR(mid["equilibrium"]["heel_deg"].get<double>(), 0.0, 1e-6);
+  EXPECT_NEAR(mid["water_volume"]["mid"].get<double>(), 4 * 6 * 1.25, 1e-5);
+  // Half-breadth, off midship: lost buoyancy and added weight agree at the equilibrium.
+  const auto lost = run("--flooded side --heel -20:40:5", "lost.json");
+  const auto added = run("--flooded side --method added-weight --heel -20:40:5", "added.json");
+  EXPECT_EQ(added["method"], "added-weight");
+  EXPECT_LT(lost["equilibrium"]["heel_deg"].get<double>(), -0.5);
+  EXPECT_GT(std::abs(lost["equilibrium"]["trim_deg"].get<double>()), 0.1);
+  for (const char* key : {"sinkage", "heel_deg", "trim_deg"})
+    EXPECT_NEAR(added["equilibrium"][key].get<double>(), lost["equilibrium"][key].get<double>(), 1e-6) << key;
+  EXPECT_NEAR(added["total_mass"].get<double>(), 123000 + 1025 * lost["water_volume"]["side"].get<double>(), 1e-3);
+  // Both damaged at once.
+  const auto both = run("--flooded mid,side --heel 0:10:5", "both.json");
+  EXPECT_GT(both["equilibrium"]["sinkage"].get<double>(), mid["equilibrium"]["sinkage"].get<double>());
+  const auto r = runCli("stability " + scene + " --body barge --no-plot --flooded engine --out " + dir + "/x.json");
+  EXPECT_FAILS_WITH(r, "unknown flooded compartment 'engine' (the body has: mid, side, store)");
+}
+
 TEST(StabilityCli, AutoAxisOfABargeAlongY) {
   const std::string dir = scratchDir("stability_cli_auto");
   const std::string scene = bargeScene(dir, 1.0, 0.0, R"(, "orientation_deg": [0, 0, 90])");

@@ -8,6 +8,7 @@
 #include <memory>
 #include <sstream>
 
+#include "bhydro/compartment_geometry.h"
 #include "bhydro/error.h"
 #include "bhydro/wetted_surface.h"
 
@@ -202,27 +203,23 @@ struct StabilityAnalysis::Impl {
     return p;
   }
 
-  // Level of the water in compartment c (world z) at `pose`, holding its water volume: the root
-  // of mu V(z) = water, V(z) the compartment's volume below z (monotone), by Newton's method with
-  // dV/dz = the free-surface area, safeguarded by bisection.
-  WettedSurfaceIntegrator::CalmWaterIntegrals water(Compartment& c, const Pose& pose) {
-    double lo, hi;
-    worldHeightRange(c.integrator->hull(), pose, lo, hi);
-    const double target = c.water / c.permeability;
-    double z = std::clamp(c.level, lo, hi);
-    auto I = integralsBelow(*c.integrator, pose, z);
-    for (int it = 0; it < 200; ++it) {
-      const double f = I.volume - target;
-      if (std::abs(f) <= 1e-14 * c.volume || hi - lo < 1e-14 * length) break;
-      if (f > 0.0) hi = z; else lo = z;
-      double next = I.waterplane_area > 0.0 ? z - f / I.waterplane_area : 0.5 * (lo + hi);
-      if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
-      z = next;
-      I = integralsBelow(*c.integrator, pose, z);
-    }
-    c.level = z;
-    return I;
+  // The water of compartment c at `pose`: the level that holds its volume and the water's
+  // centroid (world), by flooding's level solve (compartment_geometry.h: the compartment mesh
+  // clipped by the horizontal plane, Newton's method in the level).
+  struct HeldWater {
+    double level = 0.0;   // m, world z of the free surface
+    Vec3 centroid = Vec3::Zero();  // m, world
+  };
+  HeldWater water(Compartment& c, const Pose& pose) {
+    const auto& mesh = c.integrator->hull();
+    world_scratch.resize(mesh.vertices.size());
+    for (std::size_t i = 0; i < mesh.vertices.size(); ++i) world_scratch[i] = pose.toWorld(mesh.vertices[i]);
+    const LevelSolution s =
+        solveLevelForVolume(world_scratch, mesh.triangles, c.water, c.permeability, c.volume, c.level, pose.position);
+    c.level = s.level;
+    return {s.level, pose.position + s.water.first_moment / s.water.volume};
   }
+  std::vector<Vec3> world_scratch;
 
   // Net vertical force / total weight, and the moments about the CG's world x and y axes /
   // (total weight * length), at floating position q; `righting` receives the moment about x (N m).
@@ -242,9 +239,8 @@ struct StabilityAnalysis::Impl {
         moment -= c.permeability * C.volume_moment;
       } else if (c.water > 0.0) {
         // Added weight: rho g V_w at the centroid of the water below its horizontal free surface.
-        const auto C = water(c, pose);
         water_force += c.water;
-        water_moment += (c.water / C.volume) * C.volume_moment;
+        water_moment += c.water * water(c, pose).centroid;
       }
     }
     const Vec3& G = pose.position;
@@ -306,6 +302,7 @@ struct StabilityAnalysis::Impl {
         lambda *= 0.5;
         rn = sub(residual(trial(lambda)));
       }
+      if (!(rn.norm() < r.norm())) break;  // at the round-off floor
       q = trial(lambda);
       r = rn;
     }
@@ -464,9 +461,10 @@ StabilityAnalysis::StabilityAnalysis(StabilityDef def) : impl_(new Impl) {
         volume -= c.permeability * C.volume;
         zb -= c.permeability * C.volume_moment.z();
       } else if (c.water > 0.0) {
-        const auto C = m.water(c, pose);
+        const auto held = m.water(c, pose);
+        const auto C = integralsBelow(*c.integrator, pose, held.level);  // its free surface's moments
         free_surfaces += c.permeability * centroidalSecond(C.waterplane_area, C.waterplane_first, C.waterplane_second);
-        water_z += c.water / C.volume * C.volume_moment.z();
+        water_z += c.water * held.centroid.z();
       }
     }
     zb /= volume;
@@ -480,7 +478,7 @@ StabilityAnalysis::StabilityAnalysis(StabilityDef def) : impl_(new Impl) {
       double psi = std::atan2(-n.x(), n.y());  // the axis u = (n_y, -n_x)
       if (psi > 0.5 * kPi + 1e-12) psi -= kPi;
       if (psi <= -0.5 * kPi + 1e-12) psi += kPi;
-      m.axis_angle = psi;
+      m.axis_angle = std::abs(psi) < 1e-12 ? 0.0 : psi;
     }
     if (m.axis_angle != 0.0) {
       // Turn everything by -psi about the vertical through the CG: the heel axis becomes x.
