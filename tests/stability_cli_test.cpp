@@ -118,16 +118,24 @@ TEST(StabilityCli, DamagedBargeLostBuoyancyAddedWeightAndDownflooding) {
   EXPECT_FAILS_WITH(r, "unknown flooded compartment 'engine' (the body has: mid, side, store)");
 }
 
-TEST(StabilityCli, AutoAxisOfABargeAlongY) {
+// A barge 6 m long and 20 m wide is least stable in pitch: "auto" heels it about y; "roll" about
+// its x axis whatever its yaw in the scene.
+TEST(StabilityCli, AutoAxisAndYaw) {
   const std::string dir = scratchDir("stability_cli_auto");
-  const std::string scene = bargeScene(dir, 1.0, 0.0, R"(, "orientation_deg": [0, 0, 90])");
-  const auto r = runCli("stability " + scene + " --body barge --heel 0:20:10 --axis auto --no-plot --out " + dir +
+  const std::string wide = writeFile(dir + "/wide.json", R"({"bodies": [{"name": "barge",
+    "mesh": {"generator": "box", "length": 6, "beam": 20, "draft": 1.5, "freeboard": 1.5, "nx": 4, "ny": 4, "nz": 4},
+    "mass": 184500, "cg": [0, 0, 1.0]}]})");
+  const auto r = runCli("stability " + wide + " --body barge --heel 0:20:10 --axis auto --no-plot --out " + dir +
                         "/gz.json");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = readJson(dir + "/gz.json");
   EXPECT_NEAR(std::abs(j["axis_angle_deg"].get<double>()), 90.0, 1e-6);
   EXPECT_NEAR(j["gm"].get<double>(), 2.0 - 0.75 - 1.0, 1e-5);
   EXPECT_FALSE(std::filesystem::exists(dir + "/gz.png"));
+  const std::string yawed = bargeScene(dir, 1.0, 0.0, R"(, "orientation_deg": [0, 0, 90])", "yawed.json");
+  const auto ry = runCli("stability " + yawed + " --body barge --heel 0:20:10 --no-plot --out " + dir + "/yawed.json");
+  ASSERT_EQ(ry.exit_code, 0) << ry.output;
+  EXPECT_NEAR(readJson(dir + "/yawed.json")["gm"].get<double>(), 2.0 - 0.75 - 1.0, 1e-5);
 }
 
 TEST(StabilityCli, BadInputIsRefused) {

@@ -75,12 +75,14 @@ std::string defaultScript() {
   return std::filesystem::exists(built_from) ? built_from : "validation/plot_stability.py";
 }
 
-// The scene's body in world coordinates at its scene position: what the stability core takes.
+// The scene's body at its scene position, roll and pitch: what the stability core takes. Its yaw
+// is left out (it changes nothing in calm water), so that the core's x axis is the body's and
+// `--axis roll` heels about the body's own x axis.
 StabilityDef stabilityDefinition(const SceneDef& scene, const BodySceneDef& body) {
   Pose placed;
   placed.position = body.position;
-  placed.orientation = quaternionFromRollPitchYaw(body.orientation_deg.x() * kDeg, body.orientation_deg.y() * kDeg,
-                                                  body.orientation_deg.z() * kDeg);
+  placed.orientation =
+      quaternionFromRollPitchYaw(body.orientation_deg.x() * kDeg, body.orientation_deg.y() * kDeg, 0.0);
   StabilityDef d;
   d.hull = buildMesh(body.mesh);
   d.hull.transform(placed);
