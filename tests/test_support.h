@@ -24,5 +24,15 @@ CommandResult runCli(const std::string& args);
 
 // The message of the bhydro::Error that f throws ("" when it throws none).
 std::string errorOf(const std::function<void()>& f);
+inline bool contains(const std::string& text, const std::string& what) { return text.find(what) != std::string::npos; }
 
 }  // namespace bhydro::test
+
+// A command that must fail clearly: non-zero exit, `text` in its output, no crash.
+#define EXPECT_FAILS_WITH(result, text)                                                  \
+  do {                                                                                   \
+    const auto r_ = (result);                                                            \
+    EXPECT_NE(r_.exit_code, 0) << r_.output;                                             \
+    EXPECT_TRUE(::bhydro::test::contains(r_.output, text)) << "output: " << r_.output;   \
+    EXPECT_FALSE(::bhydro::test::contains(r_.output, "Segmentation")) << r_.output;      \
+  } while (0)
