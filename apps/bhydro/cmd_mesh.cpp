@@ -55,7 +55,7 @@ const bool registered = registerCommand(
        app.require_subcommand(1);
        CLI::App* gen = app.add_subcommand("generate", "Write a generated hull as OBJ");
        gen->add_option("generator", o->generator,
-                       "cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box or wigley")
+                       "cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley or ferry")
            ->required();
        gen->add_option("--set", o->set, "Generator parameter KEY=VALUE (repeatable)");
        gen->add_option("--out", o->out, "Output OBJ file")->required();

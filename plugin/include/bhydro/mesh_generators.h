@@ -43,3 +43,36 @@ TriangleMesh makeWigleyHull(double length, double beam, double draft, double fre
                             int nz = 8);
 
 }  // namespace bhydro
+
+namespace bhydro {
+
+// Ro-ro ferry-like hull (issue 10's flooding demo): a flat bottom and wall sides, a parallel
+// middle body, a fine parabolic entrance to a sharp vertical stem at x = +L/2 and a parabolic run
+// to a transom at x = -L/2; closed by a flat upper deck. The car deck (bulkhead deck) is the
+// plane z = depth - draft, the hull continues above it to the upper deck (the car-deck space,
+// ferryCompartments() in bhydro/ferry_compartments.h). Mesh coordinates: calm water z = 0,
+// keel z = -draft, x forward, y to port.
+//   half-breadth b(x) = B/2                                 on the parallel middle body
+//                     = B/2 (1 - s^2),  s = (x - x_e) / L_e  in the entrance (x_e = L/2 - L_e)
+//                     = B/2 (1 - (1 - t) s^2), s = (x_r - x) / L_r in the run (x_r = -L/2 + L_r)
+struct FerrySpec {
+  double length = 120.0;           // m, transom to stem
+  double beam = 20.0;              // m, of the parallel middle body
+  double draft = 5.5;              // m, keel below calm water (the mesh's z = 0)
+  double depth = 9.0;              // m, keel to the car deck
+  double car_deck_height = 5.0;    // m, car deck to the upper deck (top of the hull)
+  double entrance_length = 30.0;   // m, L_e, bow taper
+  double run_length = 20.0;        // m, L_r, stern taper
+  double transom_fraction = 0.6;   // t, transom half-breadth / (B/2), in (0, 1]
+  int nx = 48;                     // panel columns along the length (split over the three parts)
+  int ny = 6;                      // panels across the bottom, the deck and the transom
+  int nz = 6;                      // panel rows below the waterline (nz/2 more to the car deck and above it)
+};
+TriangleMesh makeFerryHull(const FerrySpec& spec);
+// b(x) above, m (0 outside the hull).
+double ferryHalfBreadth(const FerrySpec& spec, double x);
+// Exact waterplane area of the continuous hull, 2 int b dx = B (L_m + 2/3 L_e + L_r (1 - (1 - t)/3)),
+// m^2; wall-sided, so the volume between two heights is this times their difference.
+double ferryWaterplaneArea(const FerrySpec& spec);
+
+}  // namespace bhydro

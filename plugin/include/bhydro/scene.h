@@ -25,7 +25,7 @@ namespace bhydro {
 // A mesh file (path) or a generator with its numeric parameters.
 struct MeshSourceDef {
   std::string path;                       // resolved path of a mesh file, or empty
-  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley"
+  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley", "ferry"
   std::map<std::string, double> params;   // generator parameters
   std::string describe() const;
 };

@@ -138,10 +138,12 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
       {"sphere", {"radius", "n_lat", "n_lon"}},
       {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
       {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
+      {"ferry", {"length", "beam", "draft", "depth", "car_deck_height", "entrance_length", "run_length",
+                 "transom_fraction", "nx", "ny", "nz"}},
   };
   const auto it = known.find(m.generator);
   if (it == known.end())
-    f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley)");
+    f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley, ferry)");
   for (auto kv = f.value().begin(); kv != f.value().end(); ++kv) {
     if (kv.key() == "generator") continue;
     if (!it->second.count(kv.key())) f[kv.key().c_str()].fail("is not a parameter of generator '" + m.generator + "'");

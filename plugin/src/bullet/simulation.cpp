@@ -16,6 +16,7 @@
 #include "bhydro/radiation_models.h"
 #include "bhydro/state_space_fit.h"
 #include "bhydro/error.h"
+#include "bhydro/ferry_compartments.h"
 #include "bhydro/hydrostatics.h"
 #include "bhydro/ikeda_roll_damping.h"
 #include "bhydro/mesh_generators.h"
@@ -77,6 +78,7 @@ TriangleMesh buildMesh(const MeshSourceDef& m) {
   if (m.generator == "wigley")
     return makeWigleyHull(param(m, "length", 10.0), param(m, "beam", 1.0), param(m, "draft", 0.625),
                           param(m, "freeboard", 0.5), iparam(m, "nx", 24), iparam(m, "nz", 8));
+  if (m.generator == "ferry") return makeFerryHull(ferrySpecFromParams(m.params));
   throw Error("unknown mesh generator '" + m.generator + "'");
 }
 

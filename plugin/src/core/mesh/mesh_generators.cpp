@@ -240,4 +240,91 @@ TriangleMesh makeWigleyHull(double L, double B, double T, double F, int nx, int 
   return b.finish(name.str());
 }
 
+namespace {
+
+void requireFerry(const FerrySpec& s) {
+  require(s.length > 0 && s.beam > 0 && s.draft > 0 && s.car_deck_height > 0,
+          "ferry length, beam, draft and car_deck_height must be positive");
+  require(s.depth > s.draft, "ferry depth (keel to car deck) must exceed the draft");
+  require(s.entrance_length > 0 && s.run_length > 0 && s.entrance_length + s.run_length < s.length,
+          "ferry entrance_length and run_length must be positive and leave a parallel middle body");
+  require(s.transom_fraction > 0 && s.transom_fraction <= 1, "ferry transom_fraction must lie in (0, 1]");
+  require(s.nx >= 3 && s.ny >= 1 && s.nz >= 1, "ferry panel counts need nx >= 3, ny >= 1, nz >= 1");
+}
+
+// Stations along x: the ends of the run, middle body and entrance, each part split into panel
+// columns in proportion to its length (at least one each).
+std::vector<double> ferryStations(const FerrySpec& s) {
+  const double x0 = -0.5 * s.length, xr = x0 + s.run_length, xe = 0.5 * s.length - s.entrance_length;
+  const double ends[4] = {x0, xr, xe, 0.5 * s.length};
+  std::vector<double> xs{x0};
+  for (int part = 0; part < 3; ++part) {
+    const double a = ends[part], b = ends[part + 1];
+    const int n = std::max(1, static_cast<int>(std::lround(s.nx * (b - a) / s.length)));
+    for (int i = 1; i <= n; ++i) xs.push_back(a + (b - a) * i / n);
+  }
+  return xs;
+}
+
+}  // namespace
+
+double ferryHalfBreadth(const FerrySpec& s, double x) {
+  const double half = 0.5 * s.beam, xr = -0.5 * s.length + s.run_length, xe = 0.5 * s.length - s.entrance_length;
+  if (x < -0.5 * s.length || x > 0.5 * s.length) return 0.0;
+  if (x > xe) {
+    const double u = (x - xe) / s.entrance_length;
+    return half * (1.0 - u * u);
+  }
+  if (x < xr) {
+    const double u = (xr - x) / s.run_length;
+    return half * (1.0 - (1.0 - s.transom_fraction) * u * u);
+  }
+  return half;
+}
+
+double ferryWaterplaneArea(const FerrySpec& s) {
+  // 2 int b dx over the three parts: int_0^1 (1 - u^2) du = 2/3, int_0^1 (1 - (1 - t) u^2) du = 1 - (1 - t)/3.
+  const double middle = s.length - s.entrance_length - s.run_length;
+  return s.beam * (middle + s.entrance_length * 2.0 / 3.0 + s.run_length * (1.0 - (1.0 - s.transom_fraction) / 3.0));
+}
+
+TriangleMesh makeFerryHull(const FerrySpec& s) {
+  requireFerry(s);
+  const std::vector<double> xs = ferryStations(s);
+  // Rows: nz below the waterline, nz/2 from it to the car deck, nz/2 from there to the upper deck,
+  // so that row boundaries lie on the waterline and on the car deck.
+  const double z_keel = -s.draft, z_car = s.depth - s.draft, z_top = z_car + s.car_deck_height;
+  const int n_up = std::max(1, s.nz / 2);
+  std::vector<double> zs;
+  for (int j = 0; j <= s.nz; ++j) zs.push_back(z_keel + s.draft * j / s.nz);
+  for (int j = 1; j <= n_up; ++j) zs.push_back(z_car * j / n_up);
+  for (int j = 1; j <= n_up; ++j) zs.push_back(z_car + s.car_deck_height * j / n_up);
+  // Across: y_k = b (2k/ny - 1). At the stem b = 0 and a station's points coincide: the quads
+  // touching it fall to triangles and their degenerate halves are dropped by validateMesh.
+  auto across = [&](std::size_t i, int k, double z) {
+    const double b = ferryHalfBreadth(s, xs[i]);
+    return Vec3(xs[i], b * (2.0 * k / s.ny - 1.0), z);
+  };
+  auto side = [&](std::size_t i, std::size_t j, double sign) {
+    return Vec3(xs[i], sign * ferryHalfBreadth(s, xs[i]), zs[j]);
+  };
+  SoupBuilder b;
+  for (std::size_t i = 0; i + 1 < xs.size(); ++i) {
+    for (std::size_t j = 0; j + 1 < zs.size(); ++j) {
+      b.quad(side(i, j, 1), side(i, j + 1, 1), side(i + 1, j + 1, 1), side(i + 1, j, 1));      // port, +y
+      b.quad(side(i, j, -1), side(i + 1, j, -1), side(i + 1, j + 1, -1), side(i, j + 1, -1));  // starboard, -y
+    }
+    for (int k = 0; k < s.ny; ++k) {
+      b.quad(across(i, k, z_keel), across(i, k + 1, z_keel), across(i + 1, k + 1, z_keel), across(i + 1, k, z_keel));
+      b.quad(across(i, k, z_top), across(i + 1, k, z_top), across(i + 1, k + 1, z_top), across(i, k + 1, z_top));
+    }
+  }
+  for (std::size_t j = 0; j + 1 < zs.size(); ++j)  // transom, -x
+    for (int k = 0; k < s.ny; ++k)
+      b.quad(across(0, k, zs[j]), across(0, k, zs[j + 1]), across(0, k + 1, zs[j + 1]), across(0, k + 1, zs[j]));
+  std::ostringstream name;
+  name << "ferry L=" << s.length << " B=" << s.beam << " T=" << s.draft << " D=" << s.depth;
+  return b.finish(name.str());
+}
+
 }  // namespace bhydro
