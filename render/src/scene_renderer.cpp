@@ -6,6 +6,7 @@
 #include "bhydro/error.h"
 #include "bhydro/froude_krylov_model.h"
 #include "gl_api.h"
+#include "flooding_overlay.h"
 #include "ocean_surface.h"
 #include "shaders.h"
 
@@ -131,6 +132,7 @@ struct SceneRenderer::Impl {
   std::unique_ptr<OceanSurface> ocean;
   std::vector<GpuMesh> bodies, statics;
   GpuMesh waterline, moorings;
+  GpuMesh flood_water, holes;  // compartment water and hole markers (flooding_overlay.h)
   std::vector<double> static_top;  // highest world z of each static body
   TriangleMesh waterline_mesh;
   double seabed_depth = 1e4;
@@ -222,6 +224,8 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   if (std::isfinite(depth)) m.seabed_depth = std::min(m.seabed_depth, depth);
   m.waterline.create();
   m.moorings.create();
+  m.flood_water.create();
+  m.holes.create();
   gl::check("SceneRenderer setup");
 }
 
@@ -232,6 +236,8 @@ SceneRenderer::~SceneRenderer() {
   for (auto& g : m.statics) g.destroy();
   m.waterline.destroy();
   m.moorings.destroy();
+  m.flood_water.destroy();
+  m.holes.destroy();
   glDeleteBuffers(1, &m.ocean_vbo);
   glDeleteBuffers(1, &m.ocean_ibo);
   glDeleteVertexArrays(1, &m.ocean_vao);
@@ -265,6 +271,44 @@ void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
 }
 
 }  // namespace
+
+// Holes open to the sea: dark discs facing the eye, lifted off the hull, with the solids (so the
+// sea drawn after them tints those under water). The solid program is in use.
+void SceneRenderer::drawHoles(Impl& m, const Camera& camera, int image_height) {
+  const TriangleMesh discs = holeDiscs(openHoles(m.sim), camera, image_height);
+  if (discs.triangles.empty()) return;
+  m.holes.fill(discs, [](std::size_t, int) { return Eigen::Vector3f(0.01f, 0.01f, 0.012f); });
+  glDisable(GL_CULL_FACE);
+  glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 1);
+  setMatrix(m.solid, "uModel", Eigen::Matrix4f::Identity());
+  m.holes.draw();
+  glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
+  glEnable(GL_CULL_FACE);
+}
+
+// The water in the compartments, after the sea and the sky: translucent and without the depth
+// test, so that it shows through its own hull (a cut-away view), front faces only (each pixel
+// blended once per surface); its top face, the free surface, catches the light.
+void SceneRenderer::drawCompartmentWater(Impl& m) {
+  const TriangleMesh water = compartmentWaterMesh(m.sim);
+  if (water.triangles.empty()) return;
+  m.flood_water.fill(water, [](std::size_t, int) { return linear({0.10f, 0.55f, 0.95f}); });
+  glUseProgram(m.solid);
+  glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
+  glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 0);
+  glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.45f);
+  setMatrix(m.solid, "uModel", Eigen::Matrix4f::Identity());
+  glDisable(GL_DEPTH_TEST);
+  glEnable(GL_CULL_FACE);
+  glCullFace(GL_BACK);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  m.flood_water.draw();
+  glDisable(GL_BLEND);
+  glDisable(GL_CULL_FACE);
+  glEnable(GL_DEPTH_TEST);
+  glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.0f);
+}
 
 Image SceneRenderer::render(const Camera& camera) {
   auto& m = *impl_;
@@ -331,6 +375,8 @@ Image SceneRenderer::render(const Camera& camera) {
     m.bodies[i].draw();
   }
 
+  drawHoles(m, camera, h);
+
   glDisable(GL_CULL_FACE);  // ribbons and the sea are seen from both sides
   // Mooring lines (point-to-point springs of the scene): taut lines orange, slack ones grey.
   {
@@ -380,6 +426,8 @@ Image SceneRenderer::render(const Camera& camera) {
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+
+  drawCompartmentWater(m);
 
   if (pressure) {
     // The clipped waterline as camera-facing ribbons a few pixels wide, slightly lifted.

@@ -129,9 +129,11 @@ void main() {
 // Solids: sun diffuse with a sky/sea hemisphere ambient and a little specular. Below the calm
 // waterline the colour fades to the water's with depth (the water drawn over it is partly
 // transparent). uUnlit draws colour as is (the pressure view's scale, the waterline).
+// uTransparency (0 unless set: opaque) lets the compartment water be drawn see-through.
 const char* const kSolidFragment = COMMON R"(
 uniform int uUnlit;
 uniform int uUnderwaterTint;
+uniform float uTransparency;
 in vec3 vPos;
 in vec3 vNormal;
 in vec3 vColor;
@@ -153,7 +155,7 @@ void main() {
     c = mix(c, vec3(0.004, 0.035, 0.07), k);  // towards the colour of the depths (sky shader)
   }
   c = applyFog(c, vPos);
-  fragColor = vec4(toDisplay(c), 1.0);
+  fragColor = vec4(toDisplay(c), 1.0 - uTransparency);
 })";
 
 }  // namespace bhydro::render::shaders

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "bhydro/damage_contacts.h"
 #include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
@@ -218,6 +219,8 @@ class Simulation {
   const std::vector<RollDampingReport>& rollDampingReports() const { return roll_damping_reports_; }
   // The colour of body i (from the scene).
   const BodySceneDef& bodyDef(std::size_t i) const { return scene_.bodies[i]; }
+  // The holes collisions have opened so far in bodies with "damage" (bhydro/damage_contacts.h).
+  const std::vector<DamageHole>& damageHoles() const { return damage_->holes(); }
 
  private:
   SceneDef scene_;
@@ -229,6 +232,7 @@ class Simulation {
   std::unique_ptr<HydroWorld> hydro_;
   std::vector<StaticBody> statics_;
   std::vector<RollDampingReport> roll_damping_reports_;
+  std::unique_ptr<DamageContacts> damage_;
   struct Owned;
   std::unique_ptr<Owned> owned_;
 };

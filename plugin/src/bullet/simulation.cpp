@@ -472,6 +472,16 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     owned_->bodies.push_back(std::move(body));
     statics_.push_back(std::move(sb));
   }
+  // Collisions open holes in the bodies with "damage" (after their FloodingModel is built).
+  damage_ = std::make_unique<DamageContacts>(*hydro_);
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i)
+    if (scene_.bodies[i].flooding.damage.enabled) {
+      try {
+        damage_->watch(i, scene_.bodies[i].flooding.damage);
+      } catch (const Error& e) {
+        throw Error("scene '" + scene_.source + "': " + e.what());
+      }
+    }
 }
 
 Simulation::~Simulation() {
@@ -479,6 +489,9 @@ Simulation::~Simulation() {
   hydro_.reset();
 }
 
-void Simulation::step() { hydro_->step(scene_.dt, 1); }
+void Simulation::step() {
+  hydro_->step(scene_.dt, 1);
+  damage_->afterSubstep(hydro_->time());
+}
 
 }  // namespace bhydro

@@ -50,6 +50,8 @@ class SceneRenderer {
 
  private:
   struct Impl;
+  static void drawHoles(Impl& m, const Camera& camera, int image_height);
+  static void drawCompartmentWater(Impl& m);
   std::unique_ptr<Impl> impl_;
   RenderSettings settings_;
 };
