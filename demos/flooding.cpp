@@ -46,14 +46,15 @@ json scene() {
   const FerryCompartmentBox& hold2 = boxes[3];
   const FerryCompartmentBox& car = boxes.back();
   const double x_hole = 0.5 * (hold2.min.x() + hold2.max.x());
-  // The collision gash: 3 m x 2 m in the starboard shell, 2 m below the waterline, from t = 5 s.
+  // The collision gash: 5 m wide, 3 m high in the starboard shell, 1 to 4 m below the waterline,
+  // from t = 5 s.
   json openings = json::array({{{"name", "gash"}, {"from", "hold_2_starboard"}, {"to", "sea"},
-                                {"position", vec3(x_hole, hold2.min.y(), -2.0)}, {"area", 6.0},
-                                {"height", 2.0}, {"opens_at", 5.0}}});
-  // The car deck's side openings (vents and open side shell of an open ro-ro deck), 0.5 m
+                                {"position", vec3(x_hole, hold2.min.y(), -2.5)}, {"area", 15.0},
+                                {"height", 3.0}, {"opens_at", 5.0}}});
+  // The car deck's side openings (vents and open side shell of an open ro-ro deck), 0.2 m
   // above the car deck over most of its length, on both sides: water comes over them when the
   // sea at the side rises above them, and spills back out.
-  const double z_sill = car.min.z() + 0.5;
+  const double z_sill = car.min.z() + 0.2;
   json edges = json::array();
   for (double side : {-1.0, 1.0})
     edges.push_back({{"name", side < 0 ? "car_deck_starboard" : "car_deck_port"},
@@ -61,11 +62,12 @@ json scene() {
                      {"to", "sea"},
                      {"a", vec3(car.min.x() + 2.0, side * car.max.y(), z_sill)},
                      {"b", vec3(car.max.x() - 2.0, side * car.max.y(), z_sill)}});
-  // GM about 1.1 m intact: KM = T/2 + I_T / V = 8.25 m above the keel, KG 7.15 m.
+  // A tender ro-ro: KM = T/2 + I_T / V = 8.25 m above the keel, KG 8.0 m, GM 0.25 m intact
+  // (her large freeboard to the upper deck keeps her upright in this sea: flooding_capsize_test).
   s["bodies"] = json::array({{{"name", "ferry"},
                               {"mesh", {{"generator", "ferry"}, {"nx", f.nx}, {"ny", f.ny}, {"nz", f.nz}}},
                               {"mass", mass},
-                              {"cg", vec3(0.0, 0.0, 7.15 - f.draft)},
+                              {"cg", vec3(0.0, 0.0, 8.0 - f.draft)},
                               {"gyration", vec3(0.40 * f.beam, 0.25 * f.length, 0.26 * f.length)},
                               {"color", vec3(0.92, 0.92, 0.90)},
                               {"forces", {{"roll_damping", {{"linear", 4.0e7}, {"quadratic", 2.0e8}}}}},

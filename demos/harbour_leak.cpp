@@ -32,9 +32,9 @@ json scene() {
   const FerrySpec f = workboat();
   const double rho = 1025.0, depth = 4.5;
   const double mass = rho * ferryWaterplaneArea(f) * f.draft;
-  // Her hull space: the middle body, keel to deck, 0.03 m inside the shell (a contact point on
+  // Her hull space: the middle body, keel to deck, 0.02 m inside the shell (a contact point on
   // the shell is then within FloodingModel::openHole's reach of it).
-  const double x0 = -0.5 * f.length + f.run_length, x1 = 0.5 * f.length - f.entrance_length, e = 0.03;
+  const double x0 = -0.5 * f.length + f.run_length, x1 = 0.5 * f.length - f.entrance_length, e = 0.02;
   const double z_top = f.depth + f.car_deck_height - f.draft;
   json s;
   s["comment"] = "Demo 'harbour_leak' (demos/harbour_leak.cpp): a workboat holed on a submerged ledge sinks to the bed.";

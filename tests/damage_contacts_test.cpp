@@ -5,12 +5,13 @@
 
 #include <cmath>
 
+#include "bhydro/error.h"
 #include "bhydro/scene.h"
 
 namespace bhydro {
 namespace {
 
-// A 6 m x 3 m box barge at 0.8 m draft (14 760 kg) with one compartment 0.03 m inside its
+// A 6 m x 3 m box barge at 0.8 m draft (14 760 kg) with one compartment 0.02 m inside its
 // shell, moving at `speed` in +x onto a rock (a static box) whose top lies 0.3 m below calm
 // water and whose face is 1 m ahead of the bow: the contact is on the bow below the waterline.
 // Its impulse is about m v (1 + e): 48 700 N s at 3 m/s, 3 200 N s at 0.2 m/s, against a
@@ -25,7 +26,7 @@ std::string collisionScene(double speed) {
     "mesh": {"generator": "box", "length": 6.0, "beam": 3.0, "draft": 0.8, "freeboard": 0.7, "nx": 4, "ny": 2, "nz": 2},
     "mass": 14760.0, "cg": [0.0, 0.0, -0.2], "gyration": [1.0, 1.8, 1.9],
     "velocity": [)" + std::to_string(speed) + R"(, 0.0, 0.0],
-    "compartments": [{"name": "hold", "box": {"min": [-2.97, -1.47, -0.77], "max": [2.97, 1.47, 0.67]}}],
+    "compartments": [{"name": "hold", "box": {"min": [-2.98, -1.48, -0.78], "max": [2.98, 1.48, 0.68]}}],
     "damage": {"impulse_threshold": 10000.0, "hole_area": 0.3}
   }],
   "static": [{"name": "rock", "shape": "box", "size": [2.0, 6.0, 9.7], "position": [5.0, 0.0, -5.15]},
@@ -66,7 +67,7 @@ TEST(DamageContactsTest, GentleTouchOpensNothing) {
 
 TEST(DamageContactsTest, DamageNeedsCompartments) {
   std::string text = collisionScene(3.0);
-  const std::string c = R"("compartments": [{"name": "hold", "box": {"min": [-2.97, -1.47, -0.77], "max": [2.97, 1.47, 0.67]}}],)";
+  const std::string c = R"("compartments": [{"name": "hold", "box": {"min": [-2.98, -1.48, -0.78], "max": [2.98, 1.48, 0.68]}}],)";
   text.erase(text.find(c), c.size());
   try {
     Simulation sim(parseScene(text, "collision.json"));

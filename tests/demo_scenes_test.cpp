@@ -23,7 +23,7 @@ std::string readFile(const std::string& path) {
 }
 
 TEST(DemoScenes, TheRequiredDemosAreRegistered) {
-  for (const char* name : {"harbour", "debris", "moored_buoys", "seed_cylinder", "steep_wave"})
+  for (const char* name : {"harbour", "debris", "moored_buoys", "seed_cylinder", "steep_wave", "flooding", "harbour_leak"})
     EXPECT_NE(findDemo(name), nullptr) << name;
   EXPECT_NE(findDemo(defaultDemoName()), nullptr);
   EXPECT_EQ(findDemo("nosuch"), nullptr);
@@ -96,6 +96,9 @@ TEST(DemoScenes, DebrisRunsHeadless) { runDemo(*findDemo("debris"), 5.0); }
 TEST(DemoScenes, MooredBuoysRunHeadless) { runDemo(*findDemo("moored_buoys"), 5.0); }
 TEST(DemoScenes, SeedCylinderRunsHeadless) { runDemo(*findDemo("seed_cylinder"), 5.0); }
 TEST(DemoScenes, SteepWaveRunsHeadless) { runDemo(*findDemo("steep_wave"), 5.0); }
+// The first seconds, before the ferry's gash opens and before the workboat has sunk.
+TEST(DemoScenes, FloodingRunsHeadless) { runDemo(*findDemo("flooding"), 5.0); }
+TEST(DemoScenes, HarbourLeakRunsHeadless) { runDemo(*findDemo("harbour_leak"), 3.0); }
 
 TEST(DemoScenes, TheBoatReachesThePier) {
   // The harbour's point: the boat drifts onto the pilings (x = 9.3 m) and stays on this side.

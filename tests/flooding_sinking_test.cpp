@@ -76,7 +76,7 @@ Track run(bool hole) {
 TEST(FloodingSinkingTest, HoledBoxSinksAndRestsOnTheBed) {
   const Track t = run(true);
   EXPECT_TRUE(t.finite);
-  // On the bed: the keel within Bullet's collision margin (0.04 m) and a little penetration of
+  // On the bed: the keel within Bullet's collision margin (0.02 m) and a little penetration of
   // z = -10, never through it.
   EXPECT_NEAR(t.final_keel, -10.0, 0.1);
   EXPECT_GT(t.min_keel, -10.3);
