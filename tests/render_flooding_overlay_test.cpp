@@ -113,8 +113,11 @@ TEST(RenderFloodingOverlay, OpenHoleIsADarkDisc) {
   Eigen::Vector2d p;
   ASSERT_TRUE(cam.project(Vec3(-1.0, -1.0, 0.5), kW, kH, p));
   const Rgb before = closed.at(int(p.x()), int(p.y())), after = open.at(int(p.x()), int(p.y()));
-  EXPECT_LT(after.r + after.g + after.b, 40) << int(after.r) << " " << int(after.g) << " " << int(after.b);
-  EXPECT_GT(before.r + before.g + before.b, 150);
+  // Near black (the disc's colour 0.01 is 25 of 255 after the display transfer, plus a little
+  // fog), on a lit grey hull side at least three times brighter.
+  const int dark = after.r + after.g + after.b, lit = before.r + before.g + before.b;
+  EXPECT_LT(dark, 100) << int(after.r) << " " << int(after.g) << " " << int(after.b);
+  EXPECT_GT(lit, 3 * dark) << lit;
 }
 
 }  // namespace
