@@ -198,6 +198,8 @@ TEST(FloodingTest, CrossFloodingTimeConstant) {
     if (t_one_percent < 0 && d < 0.01 * d0) t_one_percent = t;
     ASSERT_GE(d, -1e-9) << "overshoot at t = " << t;
   }
+  RecordProperty("t_one_percent_over_expected", std::to_string(t_one_percent / (0.9 * t_meet)));
+  RecordProperty("worst_difference_over_d0", std::to_string(worst));
   EXPECT_NEAR(t_one_percent, 0.9 * t_meet, 0.02 * 0.9 * t_meet);
   EXPECT_LT(worst, 2e-3);
   EXPECT_NEAR(model.waterVolume(), v_total, 1e-12 * v_total);
@@ -267,6 +269,8 @@ TEST(FloodingTest, ConservationInWavesWithSeveralOpenings) {
   }
   EXPECT_GT(v_max, v0 + 20.0);  // the sea did come in
   const double scale = std::max(v_max, 1.0);
+  RecordProperty("conservation_error_relative", std::to_string(std::abs(model.waterVolume() - v0 - sea_in) / scale));
+  RecordProperty("max_water_m3", std::to_string(v_max));
   EXPECT_NEAR(model.waterVolume() - v0, sea_in, 1e-12 * scale);
   EXPECT_NEAR(model.seaInflowVolume(), sea_in, 1e-12 * scale);
 }

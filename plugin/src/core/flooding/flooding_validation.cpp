@@ -90,7 +90,8 @@ void FloodingDef::validate(const TriangleMesh& hull, const std::string& source) 
     if (surfacesCross(c.mesh, hull, hull_tolerance))
       fail(field + ".mesh", "(" + c.mesh.name + ") sticks out of the hull: its surface cuts through the hull's");
   }
-  // Overlaps: surfaces cutting through each other, or one's interior point inside the other.
+  // Overlaps: surfaces cutting through each other, one's vertex or interior point strictly inside
+  // the other, or a lattice point strictly inside both.
   for (std::size_t i = 0; i < compartments.size(); ++i)
     for (std::size_t j = i + 1; j < compartments.size(); ++j) {
       const TriangleMesh& a = compartments[i].mesh;
@@ -103,6 +104,18 @@ void FloodingDef::validate(const TriangleMesh& hull, const std::string& source) 
                      strictly_inside(b, volumeCentroid(a)) || strictly_inside(a, volumeCentroid(b));
       for (std::size_t k = 0; k < a.vertices.size() && !overlap; ++k) overlap = strictly_inside(b, a.vertices[k]);
       for (std::size_t k = 0; k < b.vertices.size() && !overlap; ++k) overlap = strictly_inside(a, b.vertices[k]);
+      // Faces that coincide hide an overlap from the tests above (two boxes sharing their sides):
+      // probe a 6 x 6 x 6 lattice, offset off any round fraction, in the common bounding box.
+      Vec3 lo_a, hi_a, lo_b, hi_b;
+      a.boundingBox(lo_a, hi_a);
+      b.boundingBox(lo_b, hi_b);
+      const Vec3 lo = lo_a.cwiseMax(lo_b), hi = hi_a.cwiseMin(hi_b);
+      if (((hi - lo).array() > tol).all())
+        for (int n = 0; n < 216 && !overlap; ++n) {
+          const Vec3 f((n % 6 + 0.3819660113) / 6.0, ((n / 6) % 6 + 0.6180339887) / 6.0, (n / 36 + 0.4142135624) / 6.0);
+          const Vec3 p = lo + f.cwiseProduct(hi - lo);
+          overlap = strictly_inside(a, p) && strictly_inside(b, p);
+        }
       if (overlap)
         fail("compartments[" + std::to_string(j) + "]", "'" + compartments[j].name + "' overlaps compartments[" + std::to_string(i) +
                                                               "] '" + compartments[i].name + "' (compartments may touch, not overlap)");
