@@ -45,25 +45,35 @@ FloodingDef definition() {
 
 // One substep: compute() at a new pose (rolling and heaving in a regular beam wave), endStep().
 void BM_FloodingSubstep(benchmark::State& state) {
-  FloodingModel model(definition(), Pose{}, kDefaultDensity, kDefaultGravity);
+  FloodingDef def = definition();
+  def.openings.resize(static_cast<std::size_t>(state.range(0)));  // 2: the target case; 0: the water alone
+  FloodingModel model(def, Pose{}, kDefaultDensity, kDefaultGravity);
   const WaveField waves = WaveField::regular({}, 1.0, 0.8, 0.5 * kPi);
   ForceContext c;
   c.waves = &waves;
   c.dt = 0.01;
+  // As HydroWorld does: compute() at the substep's start, endStep() with the state at its end,
+  // which is the next substep's start.
+  const auto pose_at = [](double t) {
+    Pose p;
+    p.position = Vec3(0, 0, 0.3 * std::sin(0.7 * t));
+    p.orientation = Quat(Eigen::AngleAxisd(0.2 * std::sin(0.5 * t), Vec3::UnitX()));
+    return p;
+  };
   long i = 0;
+  c.state.pose = pose_at(0.0);
   for (auto _ : state) {
     const double t = 0.01 * static_cast<double>(i++);
     c.time = t;
-    c.state.pose.position = Vec3(0, 0, 0.3 * std::sin(0.7 * t));
-    c.state.pose.orientation = Quat(Eigen::AngleAxisd(0.2 * std::sin(0.5 * t), Vec3::UnitX()));
     benchmark::DoNotOptimize(model.compute(c));
     c.time = t + c.dt;
+    c.state.pose = pose_at(c.time);
     model.endStep(c);
   }
   state.counters["triangles"] = static_cast<double>(compartmentMesh().triangleCount());
   state.counters["volume"] = model.compartment(0).volume;
 }
-BENCHMARK(BM_FloodingSubstep)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_FloodingSubstep)->Arg(2)->Arg(0)->Unit(benchmark::kMicrosecond);
 
 // The clip pass alone (volume and free-surface area), the unit of the level solve.
 void BM_ClipBelowLevel(benchmark::State& state) {

@@ -191,36 +191,48 @@ double FloodingModel::Impl::rawFlow(const Opening& o, const Pose& pose, double t
   cuts[n_cuts++] = 1.0;
   std::sort(cuts, cuts + n_cuts);
   const double length = (b - a).norm();
-  double q = 0.0;
+  // All quadrature points first, then the sea once for all of them (one batch of the wave kernels).
+  constexpr int kMaxPoints = 3 * 6;
+  double px[kMaxPoints], py[kMaxPoints], pz[kMaxPoints], weight[kMaxPoints], eta[kMaxPoints], p_sea[kMaxPoints];
+  int n = 0;
   for (int k = 0; k + 1 < n_cuts; ++k) {
     const double s0 = cuts[k], s1 = cuts[k + 1];
     if (!(s1 > s0)) continue;
-    for (int g = 0; g < 6; ++g) {
-      const double s = 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * kGaussX[g];
-      const double weight = 0.5 * (s1 - s0) * kGaussW[g] * length;  // m along the opening
+    for (int gp = 0; gp < 6; ++gp) {
+      const double s = 0.5 * (s0 + s1) + 0.5 * (s1 - s0) * kGaussX[gp];
       const Vec3 p = a + s * (b - a);
-      if (o.kind == OpeningKind::kDoor) {
-        // A strip of the door, width area / height: Bernoulli on its own pressure difference.
-        const double width = o.area / o.height;
-        q += orificeFlow(o.discharge_coefficient, width * weight, sidePressure(o.to, p, t, waves) - insidePressure(o.from, p.z()),
-                         density);
-      } else {
-        const double head_to = (o.to == kSea ? level_of(kSea, p) : level_to) - p.z();
-        const double head_from = level_from - p.z();
-        q += weight * weirFlowPerLength(o.discharge_coefficient, head_to, head_from, gravity);
-      }
+      px[n] = p.x(), py[n] = p.y(), pz[n] = p.z();
+      weight[n++] = 0.5 * (s1 - s0) * kGaussW[gp] * length;  // m along the opening
+    }
+  }
+  if (o.to == kSea) waves.sample(px, py, pz, static_cast<std::size_t>(n), t, PressureTerms{}, eta, p_sea);
+  double q = 0.0;
+  for (int i = 0; i < n; ++i) {
+    if (o.kind == OpeningKind::kDoor) {
+      // A strip of the door, width area / height: Bernoulli on its own pressure difference.
+      const double p_to = o.to == kSea ? p_sea[i] : insidePressure(o.to, pz[i]);
+      q += orificeFlow(o.discharge_coefficient, o.area / o.height * weight[i], p_to - insidePressure(o.from, pz[i]), density);
+    } else {
+      const double head_to = (o.to == kSea ? eta[i] : level_to) - pz[i];
+      q += weight[i] * weirFlowPerLength(o.discharge_coefficient, head_to, level_from - pz[i], gravity);
     }
   }
   return q;
 }
 
-// The volume (m^3, into `from`) that would bring `from` to `target_level`: exact (one clip of the
-// compartment) for openings to the sea; for openings between compartments the linear estimate
+// The volume (m^3, into `from`) that would bring `from` to `target_level`: for openings to the
+// sea exact (one clip of the compartment), or A_fs dh near the target; for openings between compartments the linear estimate
 // dh A_from A_to / (A_from + A_to) with both levels moving.
 double FloodingModel::Impl::equalisingVolume(const Opening& o, double target_level) {
   Compartment& from = compartments[o.from];
   const double level_from = from.state.volume > 0.0 ? from.state.level : from.z_min;
   if (o.to == kSea) {
+    // Close to the target (within 5 % of the compartment's height) the free surface's area at
+    // the current level gives it to second order in the head; further away, one exact clip.
+    const double head = target_level - level_from;
+    if (from.free_surface_area > 0.0 && std::abs(head) < 0.05 * (from.z_max - from.z_min) &&
+        level_from + head < from.z_max && level_from + head > from.z_min)
+      return from.permeability * from.free_surface_area * head;
     const double target = std::clamp(target_level, from.z_min, from.z_max + 1e-9);
     const double v = from.permeability * clipBelowLevel(from.world, from.body_mesh.triangles, target).volume;
     return v - from.state.volume;
