@@ -11,6 +11,7 @@
 #include "bhydro/error.h"
 #include "bhydro/flooding.h"
 #include "bhydro/scene.h"
+#include "bhydro/stability.h"
 
 namespace bhydro {
 namespace {
@@ -84,6 +85,43 @@ TEST(FloodingSceneTest, LostBuoyancyFullBreadth) {
   EXPECT_NEAR(draft, 1.25, 0.005 * 1.25);
   EXPECT_NEAR(m.compartment(0).level, 0.0, 0.005);
   EXPECT_NEAR(m.compartment(0).volume, 4 * 6 * 1.25, 0.005 * 30);
+}
+
+// The same barge with a half-breadth compartment (4 m long, y in [0, 3]) open at the keel: the
+// time domain settles to the damaged equilibrium of the static calculation (StabilityAnalysis,
+// lost buoyancy; bhydro stability) within 0.2 deg of heel and 1 % of draft.
+TEST(FloodingSceneTest, LostBuoyancyHalfBreadthMatchesStabilityEquilibrium) {
+  const SceneDef scene = parseScene(R"({
+    "bodies": [{"name": "barge", "mesh": {"generator": "box", "length": 20, "beam": 6, "draft": 1, "freeboard": 2},
+      "mass": 123000, "cg": [0, 0, 0.5], "dofs": ["heave", "roll", "pitch"],
+      "forces": {"drag": {"linear": [0, 0, 3e5, 1e6, 1e7, 0]}},
+      "compartments": [{"name": "side", "box": {"min": [-2, 0, -1], "max": [2, 3, 2]}}],
+      "openings": [{"name": "breach", "from": "side", "position": [0, 1.5, -1], "area": 1.0}]}],
+    "dt": 0.02, "duration": 200})",
+                                    "half_breadth.json");
+  StabilityDef def;
+  def.hull = buildMesh(scene.bodies[0].mesh);
+  def.mass = scene.bodies[0].mass;
+  def.cg = scene.bodies[0].cg;
+  def.compartments = scene.bodies[0].flooding.compartments;
+  def.flooded = {"side"};
+  def.method = FloodingMethod::LostBuoyancy;
+  StabilityAnalysis analysis(def);
+  const HeeledFloatation eq = analysis.equilibrium();
+  ASSERT_LT(eq.heel, -1.0 * kPi / 180) << "the flooded +y side goes down";
+
+  Simulation sim(scene);
+  while (sim.time() < 80.0) sim.step();
+  const Pose mesh_pose = sim.hydro().bodies()[0]->meshPose();
+  const double heel = rollPitchYawFromQuaternion(mesh_pose.orientation)[0];
+  const double draft = 1.0 - mesh_pose.position.z(), draft_static = 1.0 + eq.sinkage;
+  RecordProperty("heel_deg", std::to_string(heel * 180 / kPi));
+  RecordProperty("heel_static_deg", std::to_string(eq.heel * 180 / kPi));
+  RecordProperty("draft", std::to_string(draft));
+  RecordProperty("draft_static", std::to_string(draft_static));
+  EXPECT_NEAR(heel * 180 / kPi, eq.heel * 180 / kPi, 0.2);
+  EXPECT_NEAR(draft, draft_static, 0.01 * draft_static);
+  EXPECT_NEAR(floodingOf(sim).compartment(0).level, 0.0, 0.01);
 }
 
 // Upward zero crossings of roll: the mean period over the record and the successive peaks.
