@@ -67,7 +67,8 @@ TEST(FloodingSceneTest, TorricelliFilling) {
 // open to the sea at the keel: lost buoyancy, the intact waterplane less the compartment's,
 // carries the weight, draft 1 x 20 / 16 = 1.25 m (within 0.5 %), level with the sea inside.
 // Linear drag damps the motion (Bullet's own velocity damping would bias the equilibrium: it
-// damps the hydrodynamic impulse of each substep but not gravity).
+// damps the hydrodynamic impulse of each substep but not gravity, and the barge would rest at
+// 1.259 m).
 TEST(FloodingSceneTest, LostBuoyancyFullBreadth) {
   const SceneDef scene = parseScene(R"({
     "bodies": [{"name": "barge", "mesh": {"generator": "box", "length": 20, "beam": 6, "draft": 1, "freeboard": 2},

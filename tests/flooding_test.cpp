@@ -275,6 +275,45 @@ TEST(FloodingTest, ConservationInWavesWithSeveralOpenings) {
   EXPECT_NEAR(model.seaInflowVolume(), sea_in, 1e-12 * scale);
 }
 
+// An unvented compartment (Ruponen 2007's air pocket, isothermal): a 2 x 2 x 3 m box, z in
+// [-2, 1], holed at its bottom 2 m below calm water, traps its 12 m^3 of air at p0. The water
+// rises by x until the pressures meet at the hole, rho g (2 - x) = p0 (V0 / V_air - 1) with
+// V_air = 4 (3 - x) (Boyle: p V = p0 V0), far short of the vented compartment's 2 m.
+TEST(FloodingTest, TrappedAirObeysBoyle) {
+  FloodingDef def;
+  CompartmentDef tank;
+  tank.name = "tank";
+  tank.mesh = boxMesh(Vec3(-1, -1, -2), Vec3(1, 1, 1));
+  tank.vented = false;
+  def.compartments.push_back(tank);
+  OpeningDef hole;
+  hole.name = "hole";
+  hole.from = "tank";
+  hole.position = Vec3(0, 0, -2);
+  hole.area = 0.01;
+  def.openings.push_back(hole);
+  FloodingModel model(def, Pose{}, rho, g);
+  const WaveField calm;
+  const double dt = 0.01;
+  for (int i = 0; i < 60000; ++i) {
+    model.compute(contextAt(i * dt, dt, &calm));
+    model.endStep(contextAt((i + 1) * dt, dt, &calm));
+  }
+  const double p0 = 101325.0, v0 = 12.0;
+  double lo = 0.0, hi = 2.0;  // x: the rise; the pressure balance changes sign once in [0, 2]
+  for (int i = 0; i < 200; ++i) {
+    const double x = 0.5 * (lo + hi);
+    (rho * g * (2 - x) - p0 * (v0 / (4 * (3 - x)) - 1) > 0 ? lo : hi) = x;
+  }
+  const double rise = 0.5 * (lo + hi);
+  RecordProperty("rise", std::to_string(model.compartment(0).level + 2));
+  RecordProperty("rise_boyle", std::to_string(rise));
+  EXPECT_GT(rise, 0.4);
+  EXPECT_LT(rise, 0.7);
+  EXPECT_NEAR(model.compartment(0).level + 2.0, rise, 1e-6);
+  EXPECT_NEAR(model.compartment(0).air_pressure, p0 * (v0 / (4 * (3 - rise)) - 1), 1e-2);
+}
+
 // Definitions: each mistake is an Error naming the field and its value.
 class FloodingValidateTest : public ::testing::Test {
  protected:
