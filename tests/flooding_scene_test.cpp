@@ -221,6 +221,27 @@ TEST(FloodingSceneTest, CsvHasCompartmentAndOpeningColumns) {
   at("barge.damage.flow");
 }
 
+// A compartment from a mesh generator, moved by "offset", and one from a box: both closed,
+// inside the hull, touching without overlapping; capacities permeability x volume.
+TEST(FloodingSceneTest, GeneratorCompartmentWithOffset) {
+  Simulation sim(parseScene(R"({
+    "bodies": [{"name": "barge", "mesh": {"generator": "box", "length": 20, "beam": 6, "draft": 1, "freeboard": 2},
+      "mass": 123000, "cg": [0, 0, 0.5],
+      "compartments": [
+        {"name": "fore", "mesh": {"generator": "box", "length": 4, "beam": 6, "draft": 1, "freeboard": 2, "nx": 2, "ny": 3, "nz": 2},
+         "offset": [5, 0, 0], "permeability": 0.6, "water_volume": 10},
+        {"name": "mid", "box": {"min": [-3, -3, -1], "max": [3, 3, 2]}}]}], "dt": 0.01})",
+                            "generator.json"));
+  FloodingModel& m = floodingOf(sim);
+  ASSERT_EQ(m.compartmentCount(), 2u);
+  EXPECT_NEAR(m.compartmentCapacity(0), 0.6 * 4 * 6 * 3, 1e-9);
+  EXPECT_NEAR(m.compartmentCapacity(1), 6 * 6 * 3, 1e-9);
+  sim.step();
+  // 10 m^3 of water at permeability 0.6 over 4 x 6 m: 10 / (0.6 x 24) m above the keel.
+  const double keel = sim.hydro().bodies()[0]->meshPose().position.z() - 1.0;
+  EXPECT_NEAR(m.compartment(0).level - keel, 10.0 / (0.6 * 24.0), 1e-3);
+}
+
 // Bad scenes: clear errors naming the file and the field.
 TEST(FloodingSceneTest, BadScenesNameTheField) {
   const auto error_of = [](const std::string& body_keys) {

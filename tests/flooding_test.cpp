@@ -275,6 +275,32 @@ TEST(FloodingTest, ConservationInWavesWithSeveralOpenings) {
   EXPECT_NEAR(model.seaInflowVolume(), sea_in, 1e-12 * scale);
 }
 
+// Stability limit: a hole of 1 m^2 in a 0.2 x 0.2 m trunk 1 m under the sea, dt = 0.1 s: one
+// unlimited step would move 0.27 m^3, seven times what fills the trunk to the sea's level.
+// Limited, the level reaches the sea's and stays there, never above it.
+TEST(FloodingTest, LargeHoleInSmallCompartmentDoesNotOvershoot) {
+  FloodingDef def;
+  CompartmentDef trunk;
+  trunk.name = "trunk";
+  trunk.mesh = boxMesh(Vec3(-0.1, -0.1, -1), Vec3(0.1, 0.1, 1));
+  def.compartments.push_back(trunk);
+  OpeningDef hole;
+  hole.name = "hole";
+  hole.from = "trunk";
+  hole.position = Vec3(0, 0, -1);
+  hole.area = 1.0;
+  def.openings.push_back(hole);
+  FloodingModel model(def, Pose{}, rho, g);
+  const WaveField calm;
+  for (int i = 0; i < 50; ++i) {
+    model.compute(contextAt(i * 0.1, 0.1, &calm));
+    model.endStep(contextAt((i + 1) * 0.1, 0.1, &calm));
+    ASSERT_LE(model.compartment(0).level, 1e-9) << "step " << i;
+  }
+  EXPECT_NEAR(model.compartment(0).level, 0.0, 1e-9);
+  EXPECT_NEAR(model.compartment(0).volume, 0.04, 1e-10);
+}
+
 // An unvented compartment (Ruponen 2007's air pocket, isothermal): a 2 x 2 x 3 m box, z in
 // [-2, 1], holed at its bottom 2 m below calm water, traps its 12 m^3 of air at p0. The water
 // rises by x until the pressures meet at the hole, rho g (2 - x) = p0 (V0 / V_air - 1) with
