@@ -113,6 +113,22 @@ ForceContext contextAt(double t, double dt, const WaveField* waves, const Pose& 
   return c;
 }
 
+// One box compartment `name` between lo and hi with one hole to the sea at its bottom centre.
+FloodingDef boxWithBottomHole(const std::string& name, const Vec3& lo, const Vec3& hi, double area) {
+  FloodingDef def;
+  CompartmentDef c;
+  c.name = name;
+  c.mesh = boxMesh(lo, hi);
+  def.compartments.push_back(c);
+  OpeningDef hole;
+  hole.name = "hole";
+  hole.from = name;
+  hole.position = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
+  hole.area = area;
+  def.openings.push_back(hole);
+  return def;
+}
+
 // A tank of plan 2 x 2 m, z in [0, 3], 1.5 m of water, draining to dry air: through a door of
 // height 1 m (z in [1, 2]) whose lower half is under the inside level the flow is
 // C_d w sqrt(2 g) (2/3) h^(3/2) (Torricelli over the wet height h = 0.5 m); over an edge (crest at
@@ -279,17 +295,7 @@ TEST(FloodingTest, ConservationInWavesWithSeveralOpenings) {
 // unlimited step would move 0.27 m^3, seven times what fills the trunk to the sea's level.
 // Limited, the level reaches the sea's and stays there, never above it.
 TEST(FloodingTest, LargeHoleInSmallCompartmentDoesNotOvershoot) {
-  FloodingDef def;
-  CompartmentDef trunk;
-  trunk.name = "trunk";
-  trunk.mesh = boxMesh(Vec3(-0.1, -0.1, -1), Vec3(0.1, 0.1, 1));
-  def.compartments.push_back(trunk);
-  OpeningDef hole;
-  hole.name = "hole";
-  hole.from = "trunk";
-  hole.position = Vec3(0, 0, -1);
-  hole.area = 1.0;
-  def.openings.push_back(hole);
+  const FloodingDef def = boxWithBottomHole("trunk", Vec3(-0.1, -0.1, -1), Vec3(0.1, 0.1, 1), 1.0);
   FloodingModel model(def, Pose{}, rho, g);
   const WaveField calm;
   for (int i = 0; i < 50; ++i) {
@@ -306,18 +312,8 @@ TEST(FloodingTest, LargeHoleInSmallCompartmentDoesNotOvershoot) {
 // rises by x until the pressures meet at the hole, rho g (2 - x) = p0 (V0 / V_air - 1) with
 // V_air = 4 (3 - x) (Boyle: p V = p0 V0), far short of the vented compartment's 2 m.
 TEST(FloodingTest, TrappedAirObeysBoyle) {
-  FloodingDef def;
-  CompartmentDef tank;
-  tank.name = "tank";
-  tank.mesh = boxMesh(Vec3(-1, -1, -2), Vec3(1, 1, 1));
-  tank.vented = false;
-  def.compartments.push_back(tank);
-  OpeningDef hole;
-  hole.name = "hole";
-  hole.from = "tank";
-  hole.position = Vec3(0, 0, -2);
-  hole.area = 0.01;
-  def.openings.push_back(hole);
+  FloodingDef def = boxWithBottomHole("tank", Vec3(-1, -1, -2), Vec3(1, 1, 1), 0.01);
+  def.compartments[0].vented = false;
   FloodingModel model(def, Pose{}, rho, g);
   const WaveField calm;
   const double dt = 0.01;
@@ -345,16 +341,7 @@ class FloodingValidateTest : public ::testing::Test {
  protected:
   void SetUp() override {
     hull = boxMesh(Vec3(-10, -3, -1), Vec3(10, 3, 2));
-    CompartmentDef c;
-    c.name = "hold";
-    c.mesh = boxMesh(Vec3(-2, -3, -1), Vec3(2, 3, 2));
-    def.compartments.push_back(c);
-    OpeningDef o;
-    o.name = "hole";
-    o.from = "hold";
-    o.position = Vec3(0, 0, -1);
-    o.area = 0.5;
-    def.openings.push_back(o);
+    def = boxWithBottomHole("hold", Vec3(-2, -3, -1), Vec3(2, 3, 2), 0.5);
   }
   std::string error() const {
     try {
@@ -419,6 +406,27 @@ TEST_F(FloodingValidateTest, EachMistakeNamesItsField) {
         d.damage.impulse_threshold = 10;
       },
       "damage.hole_area", "-1");
+}
+
+// The water mesh for drawing: the compartment clipped below its level, closed by the free
+// surface; its enclosed volume is the water's (a rolled box, permeability 0.8).
+TEST(FloodingTest, WaterMeshEnclosesTheWater) {
+  FloodingDef def;
+  CompartmentDef c;
+  c.name = "hold";
+  c.mesh = boxMesh(Vec3(-2, -1.5, -1), Vec3(2, 1.5, 1), 3, 3, 3);
+  c.permeability = 0.8;
+  c.water_volume = 4.0;
+  def.compartments.push_back(c);
+  FloodingModel model(def, Pose{}, rho, g);
+  Pose pose;
+  pose.position = Vec3(1, 2, -0.5);
+  pose.orientation = Quat(Eigen::AngleAxisd(0.35, Vec3(1, 0.2, 0).normalized()));
+  const WaveField calm;
+  model.compute(contextAt(0.0, 0.01, &calm, pose));
+  const TriangleMesh water = model.waterMesh(0, pose);
+  EXPECT_NEAR(water.signedVolume(), 4.0 / 0.8, 1e-9);
+  for (const auto& v : water.vertices) EXPECT_LE(v.z(), model.compartment(0).level + 1e-12);
 }
 
 // Holes opened at run time go into the compartment that contains the point, or none.
