@@ -69,7 +69,12 @@ struct FloodingDef {
   bool empty() const { return compartments.empty(); }
   // Throws bhydro::Error naming `source` and the field: an opening outside its compartment, an
   // open compartment mesh or one sticking out of `hull`, overlapping compartments, permeability
-  // outside [0, 1], an unknown compartment, a negative area, ...
+  // outside [0, 1], an unknown compartment, a negative area, negative water or more than fits,
+  // a discharge coefficient outside (0, 1], closes_at not after opens_at, bad damage values.
+  // `source` prefixes the field names: "scene 'a.json': bodies[0]" gives messages such as
+  // "scene 'a.json': bodies[0].openings[1].position is [6, 0, -1], outside compartment 'hold'".
+  // `hull` is in mesh coordinates. Tolerances: a point is on a surface within 1e-3 of the
+  // compartment's bounding-box diagonal (openings, edges), 1e-4 of the hull's (compartments).
   void validate(const TriangleMesh& hull, const std::string& source) const;
 };
 
