@@ -113,6 +113,22 @@ ForceContext contextAt(double t, double dt, const WaveField* waves, const Pose& 
   return c;
 }
 
+// One box compartment `name` between lo and hi with one hole to the sea at its bottom centre.
+FloodingDef boxWithBottomHole(const std::string& name, const Vec3& lo, const Vec3& hi, double area) {
+  FloodingDef def;
+  CompartmentDef c;
+  c.name = name;
+  c.mesh = boxMesh(lo, hi);
+  def.compartments.push_back(c);
+  OpeningDef hole;
+  hole.name = "hole";
+  hole.from = name;
+  hole.position = Vec3(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), lo.z());
+  hole.area = area;
+  def.openings.push_back(hole);
+  return def;
+}
+
 // A tank of plan 2 x 2 m, z in [0, 3], 1.5 m of water, draining to dry air: through a door of
 // height 1 m (z in [1, 2]) whose lower half is under the inside level the flow is
 // C_d w sqrt(2 g) (2/3) h^(3/2) (Torricelli over the wet height h = 0.5 m); over an edge (crest at
@@ -198,6 +214,8 @@ TEST(FloodingTest, CrossFloodingTimeConstant) {
     if (t_one_percent < 0 && d < 0.01 * d0) t_one_percent = t;
     ASSERT_GE(d, -1e-9) << "overshoot at t = " << t;
   }
+  RecordProperty("t_one_percent_over_expected", std::to_string(t_one_percent / (0.9 * t_meet)));
+  RecordProperty("worst_difference_over_d0", std::to_string(worst));
   EXPECT_NEAR(t_one_percent, 0.9 * t_meet, 0.02 * 0.9 * t_meet);
   EXPECT_LT(worst, 2e-3);
   EXPECT_NEAR(model.waterVolume(), v_total, 1e-12 * v_total);
@@ -267,8 +285,55 @@ TEST(FloodingTest, ConservationInWavesWithSeveralOpenings) {
   }
   EXPECT_GT(v_max, v0 + 20.0);  // the sea did come in
   const double scale = std::max(v_max, 1.0);
+  RecordProperty("conservation_error_relative", std::to_string(std::abs(model.waterVolume() - v0 - sea_in) / scale));
+  RecordProperty("max_water_m3", std::to_string(v_max));
   EXPECT_NEAR(model.waterVolume() - v0, sea_in, 1e-12 * scale);
   EXPECT_NEAR(model.seaInflowVolume(), sea_in, 1e-12 * scale);
+}
+
+// Stability limit: a hole of 1 m^2 in a 0.2 x 0.2 m trunk 1 m under the sea, dt = 0.1 s: one
+// unlimited step would move 0.27 m^3, seven times what fills the trunk to the sea's level.
+// Limited, the level reaches the sea's and stays there, never above it.
+TEST(FloodingTest, LargeHoleInSmallCompartmentDoesNotOvershoot) {
+  const FloodingDef def = boxWithBottomHole("trunk", Vec3(-0.1, -0.1, -1), Vec3(0.1, 0.1, 1), 1.0);
+  FloodingModel model(def, Pose{}, rho, g);
+  const WaveField calm;
+  for (int i = 0; i < 50; ++i) {
+    model.compute(contextAt(i * 0.1, 0.1, &calm));
+    model.endStep(contextAt((i + 1) * 0.1, 0.1, &calm));
+    ASSERT_LE(model.compartment(0).level, 1e-9) << "step " << i;
+  }
+  EXPECT_NEAR(model.compartment(0).level, 0.0, 1e-9);
+  EXPECT_NEAR(model.compartment(0).volume, 0.04, 1e-10);
+}
+
+// An unvented compartment (Ruponen 2007's air pocket, isothermal): a 2 x 2 x 3 m box, z in
+// [-2, 1], holed at its bottom 2 m below calm water, traps its 12 m^3 of air at p0. The water
+// rises by x until the pressures meet at the hole, rho g (2 - x) = p0 (V0 / V_air - 1) with
+// V_air = 4 (3 - x) (Boyle: p V = p0 V0), far short of the vented compartment's 2 m.
+TEST(FloodingTest, TrappedAirObeysBoyle) {
+  FloodingDef def = boxWithBottomHole("tank", Vec3(-1, -1, -2), Vec3(1, 1, 1), 0.01);
+  def.compartments[0].vented = false;
+  FloodingModel model(def, Pose{}, rho, g);
+  const WaveField calm;
+  const double dt = 0.01;
+  for (int i = 0; i < 60000; ++i) {
+    model.compute(contextAt(i * dt, dt, &calm));
+    model.endStep(contextAt((i + 1) * dt, dt, &calm));
+  }
+  const double p0 = 101325.0, v0 = 12.0;
+  double lo = 0.0, hi = 2.0;  // x: the rise; the pressure balance changes sign once in [0, 2]
+  for (int i = 0; i < 200; ++i) {
+    const double x = 0.5 * (lo + hi);
+    (rho * g * (2 - x) - p0 * (v0 / (4 * (3 - x)) - 1) > 0 ? lo : hi) = x;
+  }
+  const double rise = 0.5 * (lo + hi);
+  RecordProperty("rise", std::to_string(model.compartment(0).level + 2));
+  RecordProperty("rise_boyle", std::to_string(rise));
+  EXPECT_GT(rise, 0.4);
+  EXPECT_LT(rise, 0.7);
+  EXPECT_NEAR(model.compartment(0).level + 2.0, rise, 1e-6);
+  EXPECT_NEAR(model.compartment(0).air_pressure, p0 * (v0 / (4 * (3 - rise)) - 1), 1e-2);
 }
 
 // Definitions: each mistake is an Error naming the field and its value.
@@ -276,16 +341,7 @@ class FloodingValidateTest : public ::testing::Test {
  protected:
   void SetUp() override {
     hull = boxMesh(Vec3(-10, -3, -1), Vec3(10, 3, 2));
-    CompartmentDef c;
-    c.name = "hold";
-    c.mesh = boxMesh(Vec3(-2, -3, -1), Vec3(2, 3, 2));
-    def.compartments.push_back(c);
-    OpeningDef o;
-    o.name = "hole";
-    o.from = "hold";
-    o.position = Vec3(0, 0, -1);
-    o.area = 0.5;
-    def.openings.push_back(o);
+    def = boxWithBottomHole("hold", Vec3(-2, -3, -1), Vec3(2, 3, 2), 0.5);
   }
   std::string error() const {
     try {
@@ -350,6 +406,27 @@ TEST_F(FloodingValidateTest, EachMistakeNamesItsField) {
         d.damage.impulse_threshold = 10;
       },
       "damage.hole_area", "-1");
+}
+
+// The water mesh for drawing: the compartment clipped below its level, closed by the free
+// surface; its enclosed volume is the water's (a rolled box, permeability 0.8).
+TEST(FloodingTest, WaterMeshEnclosesTheWater) {
+  FloodingDef def;
+  CompartmentDef c;
+  c.name = "hold";
+  c.mesh = boxMesh(Vec3(-2, -1.5, -1), Vec3(2, 1.5, 1), 3, 3, 3);
+  c.permeability = 0.8;
+  c.water_volume = 4.0;
+  def.compartments.push_back(c);
+  FloodingModel model(def, Pose{}, rho, g);
+  Pose pose;
+  pose.position = Vec3(1, 2, -0.5);
+  pose.orientation = Quat(Eigen::AngleAxisd(0.35, Vec3(1, 0.2, 0).normalized()));
+  const WaveField calm;
+  model.compute(contextAt(0.0, 0.01, &calm, pose));
+  const TriangleMesh water = model.waterMesh(0, pose);
+  EXPECT_NEAR(water.signedVolume(), 4.0 / 0.8, 1e-9);
+  for (const auto& v : water.vertices) EXPECT_LE(v.z(), model.compartment(0).level + 1e-12);
 }
 
 // Holes opened at run time go into the compartment that contains the point, or none.
