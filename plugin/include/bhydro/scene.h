@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bhydro/database_io.h"
+#include "bhydro/damage_contacts.h"
 #include "bhydro/flooding.h"
 #include "bhydro/hydro_world.h"
 #include "bhydro/ikeda_roll_damping.h"
@@ -28,7 +29,7 @@ namespace bhydro {
 // A mesh file (path) or a generator with its numeric parameters.
 struct MeshSourceDef {
   std::string path;                       // resolved path of a mesh file, or empty
-  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley", "annulus"
+  std::string generator;                  // "cylinder", "seed_cylinder_1", "seed_cylinder_2", "sphere", "box", "wigley", "annulus", "ferry"
   std::map<std::string, double> params;   // generator parameters
   // A mesh given in body coordinates (e.g. about its CG) placed in the mesh frame the rest of the
   // body refers to: x' = translate + R(rotate_deg) (scale x), R = Rz(yaw) Ry(pitch) Rx(roll).
@@ -242,6 +243,8 @@ class Simulation {
   const std::vector<RollDampingReport>& rollDampingReports() const { return roll_damping_reports_; }
   // The colour of body i (from the scene).
   const BodySceneDef& bodyDef(std::size_t i) const { return scene_.bodies[i]; }
+  // The holes collisions have opened so far in bodies with "damage" (bhydro/damage_contacts.h).
+  const std::vector<DamageHole>& damageHoles() const { return damage_->holes(); }
 
  private:
   // The dt check of bodies entering the water (after each step).
@@ -255,6 +258,7 @@ class Simulation {
   std::unique_ptr<HydroWorld> hydro_;
   std::vector<StaticBody> statics_;
   std::vector<RollDampingReport> roll_damping_reports_;
+  std::unique_ptr<DamageContacts> damage_;
   struct Owned;
   std::unique_ptr<Owned> owned_;
 };

@@ -159,8 +159,11 @@ MeshSourceDef parseMeshSource(const Field& f, const std::string& base_dir) {
   m.generator = f["generator"].string();
   const auto& known = generatorParameters();
   const auto it = known.find(m.generator);
-  if (it == known.end())
-    f["generator"].fail("is not a known generator (cylinder, seed_cylinder_1, seed_cylinder_2, sphere, box, wigley, annulus)");
+  if (it == known.end()) {
+    std::string names;
+    for (const auto& [name, parameters] : known) names += (names.empty() ? "" : ", ") + name;
+    f["generator"].fail("is not a known generator (" + names + ")");
+  }
   for (auto kv = f.value().begin(); kv != f.value().end(); ++kv) {
     if (kv.key() == "generator" || kv.key() == "scale" || kv.key() == "rotate" || kv.key() == "translate") continue;
     if (!it->second.count(kv.key())) f[kv.key().c_str()].fail("is not a parameter of generator '" + m.generator + "'");

@@ -18,6 +18,7 @@
 #include "bhydro/radiation_models.h"
 #include "bhydro/state_space_fit.h"
 #include "bhydro/error.h"
+#include "bhydro/ferry_compartments.h"
 #include "bhydro/hydrostatics.h"
 #include "bhydro/limits.h"
 #include "bhydro/ikeda_roll_damping.h"
@@ -57,6 +58,8 @@ const std::map<std::string, std::set<std::string>>& generatorParameters() {
       {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
       {"annulus", {"inner_radius", "outer_radius", "draft", "freeboard", "circumferential", "side_submerged",
                    "side_above", "radial"}},
+      {"ferry", {"length", "beam", "draft", "depth", "car_deck_height", "entrance_length", "run_length",
+                 "transom_fraction", "nx", "ny", "nz"}},
   };
   return known;
 }
@@ -75,7 +78,8 @@ void checkGeneratorParameters(const MeshSourceDef& m) {
     throw Error("unknown mesh generator '" + m.generator + "' (known: " + names + ")");
   }
   static const std::set<std::string> lengths = {"radius", "draft", "freeboard", "length", "beam", "inner_radius",
-                                                "outer_radius"};
+                                                "outer_radius", "depth", "car_deck_height", "entrance_length",
+                                                "run_length", "transom_fraction"};
   for (const auto& [key, value] : m.params) {
     if (!it->second.count(key)) {
       std::string list;
@@ -196,6 +200,7 @@ TriangleMesh buildUntransformedMesh(const MeshSourceDef& m) {
   if (m.generator == "wigley")
     return makeWigleyHull(param(m, "length", 10.0), param(m, "beam", 1.0), param(m, "draft", 0.625),
                           param(m, "freeboard", 0.5), iparam(m, "nx", 24), iparam(m, "nz", 8));
+  if (m.generator == "ferry") return makeFerryHull(ferrySpecFromParams(m.params));
   throw Error("unknown mesh generator '" + m.generator + "'");
 }
 }  // namespace
@@ -689,6 +694,16 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     owned_->bodies.push_back(std::move(body));
     statics_.push_back(std::move(sb));
   }
+  // Collisions open holes in the bodies with "damage" (after their FloodingModel is built).
+  damage_ = std::make_unique<DamageContacts>(*hydro_);
+  for (std::size_t i = 0; i < scene_.bodies.size(); ++i)
+    if (scene_.bodies[i].flooding.damage.enabled) {
+      try {
+        damage_->watch(i, scene_.bodies[i].flooding.damage);
+      } catch (const Error& e) {
+        throw Error("scene '" + scene_.source + "': " + e.what());
+      }
+    }
 }
 
 Simulation::~Simulation() {
@@ -698,6 +713,7 @@ Simulation::~Simulation() {
 
 void Simulation::step() {
   hydro_->step(scene_.dt, 1);
+  damage_->afterSubstep(hydro_->time());
   checkWaterEntry();
 }
 
