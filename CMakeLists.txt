@@ -19,10 +19,13 @@ option(BHYDRO_BUILD_TESTS "Build the unit tests" ON)
 option(BHYDRO_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BHYDRO_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
 option(BHYDRO_NATIVE "Vectorise the wave kernels for the build machine (-march=native)" ON)
+set(BHYDRO_SANITIZE "" CACHE STRING "Sanitizers on every target, e.g. address,undefined (docs/development.md)")
+option(BHYDRO_FUZZ "Build the libFuzzer harnesses fuzz_* in fuzz/ (clang only; implies address,undefined)" OFF)
 
 include(GNUInstallDirs)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(BulletHydroDependencies)
+include(BulletHydroSanitizers)
 
 add_subdirectory(plugin)
 if(BHYDRO_BUILD_RENDER)
@@ -36,6 +39,9 @@ if(BHYDRO_BUILD_TESTS)
 endif()
 if(BHYDRO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(BHYDRO_FUZZ)
+  add_subdirectory(fuzz)
 endif()
 
 # Package export: find_package(BulletHydro) gives BulletHydro::bhydro.

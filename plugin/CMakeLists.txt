@@ -20,22 +20,32 @@ target_compile_options(bhydro_core PRIVATE -Wall -Wextra -fno-math-errno)
 set_target_properties(bhydro_core PROPERTIES EXPORT_NAME bhydro_core)
 # The wave kernels vectorise their own polynomial exp, sin and cos (waves/vector_math.h) under
 # `#pragma omp simd`; no -ffast-math, which could reassociate the Cody-Waite argument reductions.
-# -march=native is applied to this file alone: it holds no Eigen type whose alignment could
-# then differ from the rest of the library and its users.
+# -march=native is applied to this file and dense_lu.cpp alone, with Eigen's alignment pinned to
+# the baseline's (below), so that no Eigen type or allocation differs from the rest of the
+# library and its users.
 set(BHYDRO_KERNEL_FLAGS -fopenmp-simd -O3)
 if(BHYDRO_NATIVE)
   list(APPEND BHYDRO_KERNEL_FLAGS -march=native)
 endif()
+# Eigen alignment pinned as for dense_lu.cpp below: the headers it includes use Eigen types.
+set(BHYDRO_NATIVE_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/waves/wave_kernels.cpp
-  PROPERTIES COMPILE_OPTIONS "${BHYDRO_KERNEL_FLAGS}")
+  PROPERTIES COMPILE_OPTIONS "${BHYDRO_KERNEL_FLAGS}" COMPILE_DEFINITIONS "${BHYDRO_NATIVE_EIGEN_DEFINITIONS}")
 # The panel solver's single-precision LU (the only user of Eigen with std::complex<float>, behind
 # an interface without Eigen types): vectorised for the build machine, no -ffast-math.
 set(BHYDRO_DENSE_LU_FLAGS -O3 -Wno-maybe-uninitialized)  # GCC 12 false positives in its AVX-512 headers
 if(BHYDRO_NATIVE)
   list(APPEND BHYDRO_DENSE_LU_FLAGS -march=native)
 endif()
+# Eigen's alignment must be the same in every translation unit: its allocator (aligned_malloc)
+# and other inline functions are merged by the linker across translation units, so with
+# -march=native (AVX-512: 64-byte packets) this file would assume 64-byte aligned storage
+# that the baseline translation units' allocator (16 bytes, SSE2) does not give: UBSan's
+# "misaligned load" (issue 15). Pinned to the x86-64 baseline's 16 bytes, Eigen here still
+# uses the wide instructions, with unaligned loads.
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/bem/dense_lu.cpp
-  PROPERTIES COMPILE_OPTIONS "${BHYDRO_DENSE_LU_FLAGS}")
+  PROPERTIES COMPILE_OPTIONS "${BHYDRO_DENSE_LU_FLAGS}"
+             COMPILE_DEFINITIONS "${BHYDRO_NATIVE_EIGEN_DEFINITIONS}")
 
 # The Bullet adapter: HydroWorld and scenes, on Bullet's double-precision build.
 file(GLOB_RECURSE BHYDRO_BULLET_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/bullet/*.cpp)

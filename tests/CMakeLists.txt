@@ -8,6 +8,20 @@ target_include_directories(bhydro_test_support PUBLIC ${PROJECT_SOURCE_DIR}/vali
 target_compile_definitions(bhydro_test_support PUBLIC
   BHYDRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   BHYDRO_CLI_PATH="$<TARGET_FILE:bhydro_cli>")
+# Under the sanitizers (BHYDRO_SANITIZE) everything runs 2-5 times slower: longer timeouts, and
+# the runtime options every test gets (docs/development.md): UBSan stops at its first finding,
+# LeakSanitizer skips the third-party leaks listed in lsan.supp.
+set(BHYDRO_TEST_TIMEOUT 600)
+set(BHYDRO_DISCOVERY_TIMEOUT 60)
+set(BHYDRO_SANITIZER_ENV "")
+if(BHYDRO_SANITIZE)
+  set(BHYDRO_TEST_TIMEOUT 2400)
+  set(BHYDRO_DISCOVERY_TIMEOUT 300)
+  set(BHYDRO_SANITIZER_ENV
+      "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
+      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+      "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
+endif()
 foreach(src ${BHYDRO_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
@@ -25,12 +39,13 @@ foreach(src ${BHYDRO_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE ${HDF5_C_LIBRARIES})
   endif()
   add_dependencies(${name} bhydro_cli)
-  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600)
+  gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT ${BHYDRO_DISCOVERY_TIMEOUT}
+                       PROPERTIES TIMEOUT ${BHYDRO_TEST_TIMEOUT} ENVIRONMENT "${BHYDRO_SANITIZER_ENV}")
 endforeach()
 
 # The exported package works for a downstream project: find_package(BulletHydro).
 add_test(NAME PackageConsumer COMMAND ${CMAKE_COMMAND}
          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-         -DPACKAGE_DIR=${PROJECT_BINARY_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
-set_tests_properties(PackageConsumer PROPERTIES TIMEOUT 600)
+         -DPACKAGE_DIR=${PROJECT_BINARY_DIR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+         "-DSANITIZE_FLAGS=${BHYDRO_SANITIZE_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
+set_tests_properties(PackageConsumer PROPERTIES TIMEOUT ${BHYDRO_TEST_TIMEOUT} ENVIRONMENT "${BHYDRO_SANITIZER_ENV}")

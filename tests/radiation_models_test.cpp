@@ -66,7 +66,10 @@ class HarmonicSteadyState : public ::testing::TestWithParam<std::tuple<bool, int
 // Steady state of v = V e_j cos(w t): F_i = -B_ij V cos(w t) + w (A_ij(w) - A_ij(inf)) V sin(w t),
 // within 1 % of the force amplitude, for every i coupled to j.
 TEST_P(HarmonicSteadyState, MatchesFrequencyDomainForce) {
-  const auto [state_space, j, w] = GetParam();
+  // Plain variables, not structured bindings: C++17 lambdas cannot capture bindings (clang 14 refuses).
+  const bool state_space = std::get<0>(GetParam());
+  const int j = std::get<1>(GetParam());
+  const double w = std::get<2>(GetParam());
   const auto& m = cases();
   const double V = 1.0;
   auto model = makeModel(state_space);

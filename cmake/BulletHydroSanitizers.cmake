@@ -1,0 +1,32 @@
+# Sanitizer and fuzzer flags for every target of the build (docs/development.md).
+#   -DBHYDRO_SANITIZE=address,undefined   ASan + UBSan on every target, UBSan findings fatal
+#   -DBHYDRO_FUZZ=ON                      clang only: libFuzzer coverage on every target, the
+#                                         fuzz_* harnesses in fuzz/; implies address,undefined
+# The flags are set with add_compile_options/add_link_options before any target is made, so the
+# library, the CLI, the tests, the benchmarks and the demos are all built the same way, and
+# BHYDRO_SANITIZE_FLAGS is handed to the package consumer test (tests/CMakeLists.txt).
+if(BHYDRO_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "BHYDRO_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++ "
+                        "-DCMAKE_C_COMPILER=clang; the compiler is ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  if(NOT BHYDRO_SANITIZE)
+    set(BHYDRO_SANITIZE "address,undefined" CACHE STRING "Sanitizers on every target" FORCE)
+  endif()
+endif()
+
+set(BHYDRO_SANITIZE_FLAGS "")
+if(BHYDRO_SANITIZE)
+  # -fno-sanitize-recover: a UBSan finding aborts the program, so the test that reaches it fails
+  # (the same as UBSAN_OPTIONS=halt_on_error=1, but without depending on the environment).
+  # -fno-omit-frame-pointer: whole stacks in the reports.
+  set(BHYDRO_SANITIZE_FLAGS -fsanitize=${BHYDRO_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  if(BHYDRO_FUZZ)
+    # Coverage for libFuzzer in every library; the harnesses alone link libFuzzer's main
+    # (-fsanitize=fuzzer in fuzz/CMakeLists.txt), so the tests keep gtest's.
+    list(APPEND BHYDRO_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${BHYDRO_SANITIZE_FLAGS})
+  add_link_options(${BHYDRO_SANITIZE_FLAGS})
+  message(STATUS "bullet-hydro: sanitizers ${BHYDRO_SANITIZE_FLAGS}")
+endif()
