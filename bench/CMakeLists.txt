@@ -13,3 +13,7 @@ foreach(src ${BHYDRO_BENCH_SOURCES})
   endif()
   target_compile_definitions(${name} PRIVATE BHYDRO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()
+
+# The soak run (bench/soak.cpp): a program with its duration as argument, not a Google Benchmark.
+add_executable(bhydro_soak soak.cpp)
+target_link_libraries(bhydro_soak PRIVATE bhydro nlohmann_json::nlohmann_json)

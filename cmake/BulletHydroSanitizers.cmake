@@ -21,6 +21,12 @@ if(BHYDRO_SANITIZE)
   # (the same as UBSAN_OPTIONS=halt_on_error=1, but without depending on the environment).
   # -fno-omit-frame-pointer: whole stacks in the reports.
   set(BHYDRO_SANITIZE_FLAGS -fsanitize=${BHYDRO_SANITIZE} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  # File and line in the reports at a fraction of -g's compile time (any build type).
+  if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    list(APPEND BHYDRO_SANITIZE_FLAGS -gline-tables-only)
+  else()
+    list(APPEND BHYDRO_SANITIZE_FLAGS -g1)
+  endif()
   if(BHYDRO_FUZZ)
     # Coverage for libFuzzer in every library; the harnesses alone link libFuzzer's main
     # (-fsanitize=fuzzer in fuzz/CMakeLists.txt), so the tests keep gtest's.

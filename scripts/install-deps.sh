@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev libgtest-dev
           libbenchmark-dev libfftw3-dev nlohmann-json3-dev libcli11-dev libhdf5-dev libstb-dev ffmpeg
-          python3-matplotlib)
+          python3-matplotlib
+          clang libclang-rt-14-dev libomp-dev)  # the sanitizer and fuzz builds (docs/development.md)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -1,0 +1,180 @@
+// Soak run (issue 15, item 5): 50 bodies in a 100-component steep sea by a pier, for a long
+// simulated time (default 3 h), reporting what must never happen in a long run: non-finite states
+// (must be none), bodies lost (through the sea bed or into the pier) and the energy balance.
+// Not a timed test and not a Google Benchmark: one run, one report (docs/performance.md).
+//
+//   bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S]
+//
+// Energy balance, summed over the bodies: the mechanical energy
+//   E = sum_b ( 1/2 m |v|^2 + 1/2 w^T I_world w + m g z_cg )
+// changes by the work of the hydrodynamic forces, W_hydro = int sum_b (F . v + M . w) dt
+// (FloatingBody::lastWrenches, world axes about the CG, over each substep), plus the work of
+// Bullet's own damping, contacts and integration error: residual = (E - E0) - W_hydro. The
+// residual must stay non-positive up to integration error (damping and contacts only take
+// energy out); E bounded over the run shows that nothing pumps energy in.
+#include <btBulletDynamicsCommon.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "bhydro/error.h"
+#include "bhydro/scene.h"
+
+namespace {
+
+using nlohmann::json;
+
+constexpr double kDepth = 20.0;                                   // m, sea bed at z = -20
+constexpr double kPierX = 25.0, kPierHalfX = 4.0, kPierHalfY = 30.0;  // m, pier: x in [21, 29]
+
+json vec3(double x, double y, double z) { return json::array({x, y, z}); }
+
+// 50 boxes and cylinders over a 40 m x 40 m area west of the pier, in a steep JONSWAP sea
+// (Hs 3 m, Tp 6 s: Hs / lambda_p = 1/19) heading towards the pier.
+json soakScene(double dt) {
+  json s;
+  s["water"] = {{"density", 1025.0}, {"depth", kDepth}};
+  s["waves"] = {{"type", "irregular"}, {"spectrum", "jonswap"}, {"hs", 3.0},   {"tp", 6.0}, {"gamma", 3.3},
+                {"components", 100},   {"seed", 15},            {"spreading", 6.0}, {"heading_deg", 0.0},
+                {"ramp_s", 20.0}};
+  s["dt"] = dt;
+  s["duration"] = 1.0;
+  json bodies = json::array();
+  for (int i = 0; i < 50; ++i) {
+    const double x = -20.0 + 4.0 * (i % 10) + 0.5 * std::sin(1.3 * i);
+    const double y = -18.0 + 8.0 * (i / 10) + 0.5 * std::cos(2.1 * i);
+    json b = {{"name", "body" + std::to_string(i)},
+              {"position", vec3(x, y, 0.0)},
+              {"orientation_deg", vec3(0.0, 0.0, std::fmod(29.0 * i, 180.0))},
+              {"damping", {{"linear", 0.02}, {"angular", 0.1}}},
+              {"friction", 0.5},
+              {"restitution", 0.05}};
+    if (i % 2 == 0) {  // a 3 m x 1.6 m x 1.2 m pontoon at half its depth
+      b["mesh"] = {{"generator", "box"}, {"length", 3.0}, {"beam", 1.6}, {"draft", 0.6}, {"freeboard", 0.6},
+                   {"nx", 3}, {"ny", 2}, {"nz", 2}};
+      b["mass"] = 3.0 * 1.6 * 0.6 * 1025.0;
+    } else {  // a buoy: R 0.8 m, draft 0.8 m, freeboard 0.6 m
+      b["mesh"] = {{"generator", "cylinder"}, {"radius", 0.8}, {"draft", 0.8}, {"freeboard", 0.6},
+                   {"circumferential", 16}, {"side_submerged", 2}, {"side_above", 2}, {"bottom_rings", 2},
+                   {"deck_rings", 1}};
+      b["mass"] = 3.14159265358979 * 0.64 * 0.8 * 1025.0;
+    }
+    bodies.push_back(b);
+  }
+  s["bodies"] = bodies;
+  s["static"] = json::array(
+      {{{"name", "seabed"}, {"shape", "plane"}, {"position", vec3(0, 0, -kDepth)}},
+       {{"name", "pier"}, {"shape", "box"}, {"size", vec3(2 * kPierHalfX, 2 * kPierHalfY, kDepth + 4.0)},
+        {"position", vec3(kPierX, 0.0, -kDepth / 2 + 2.0)}}});
+  return s;
+}
+
+struct Energy {
+  double mechanical = 0.0;  // J
+  double hydro_power = 0.0; // W
+};
+
+Energy energyOf(const bhydro::HydroWorld& world, double gravity) {
+  Energy e;
+  for (const auto& body : world.bodies()) {
+    const btRigidBody* rb = body->rigidBody();
+    const double m = body->mass();
+    const btVector3 v = rb->getLinearVelocity(), w = rb->getAngularVelocity();
+    const btMatrix3x3 inv_i = rb->getInvInertiaTensorWorld();
+    const btVector3 iw = inv_i.inverse() * w;
+    e.mechanical += 0.5 * m * v.length2() + 0.5 * w.dot(iw) + m * gravity * rb->getCenterOfMassPosition().z();
+    for (const auto& [name, wrench] : body->lastWrenches()) {
+      e.hydro_power += wrench.force.x() * v.x() + wrench.force.y() * v.y() + wrench.force.z() * v.z() +
+                       wrench.moment.x() * w.x() + wrench.moment.y() * w.y() + wrench.moment.z() * w.z();
+    }
+  }
+  return e;
+}
+
+bool finiteState(const btRigidBody* rb) {
+  const btVector3 p = rb->getCenterOfMassPosition(), v = rb->getLinearVelocity(), w = rb->getAngularVelocity();
+  const btQuaternion q = rb->getOrientation();
+  for (double c : {p.x(), p.y(), p.z(), v.x(), v.y(), v.z(), w.x(), w.y(), w.z(), q.x(), q.y(), q.z(), q.w()})
+    if (!std::isfinite(c)) return false;
+  return true;
+}
+
+// Lost: the CG below the sea bed or inside the pier.
+bool lost(const btRigidBody* rb) {
+  const btVector3 p = rb->getCenterOfMassPosition();
+  const bool under_seabed = p.z() < -kDepth;
+  const bool in_pier = std::abs(p.x() - kPierX) < kPierHalfX && std::abs(p.y()) < kPierHalfY && p.z() < 2.0;
+  return under_seabed || in_pier;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  double duration = 3.0 * 3600.0, dt = 0.01, report_every = 600.0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if (arg == "--dt" && a + 1 < argc) {
+      dt = std::atof(argv[++a]);
+    } else if (arg == "--report-every" && a + 1 < argc) {
+      report_every = std::atof(argv[++a]);
+    } else if (!arg.empty() && arg[0] != '-') {
+      duration = std::atof(arg.c_str());
+    } else {
+      std::fprintf(stderr, "usage: bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S]\n");
+      return 2;
+    }
+  }
+  if (!(duration > 0) || !(dt > 0) || !(report_every > 0)) {
+    std::fprintf(stderr, "bhydro_soak: duration, --dt and --report-every must be positive\n");
+    return 2;
+  }
+  try {
+    bhydro::SceneDef def = bhydro::parseScene(soakScene(dt).dump(), "soak (bench/soak.cpp)");
+    bhydro::Simulation sim(def);
+    const double g = -def.gravity.z();
+    const auto wall0 = std::chrono::steady_clock::now();
+    const Energy e0 = energyOf(sim.hydro(), g);
+    double e_min = e0.mechanical, e_max = e0.mechanical, hydro_work = 0.0;
+    long non_finite = 0;
+    std::vector<bool> was_lost(sim.hydro().bodies().size(), false);
+    int lost_count = 0;
+    const long steps = std::lround(duration / dt), report_steps = std::max(1L, std::lround(report_every / dt));
+    std::printf("soak: %zu bodies, %d wave components, dt %.4g s, %.0f s simulated (%ld steps)\n",
+                sim.hydro().bodies().size(), def.waves.irregular.components, dt, duration, steps);
+    std::printf("%10s %14s %14s %14s %6s %10s\n", "t (s)", "E - E0 (J)", "W_hydro (J)", "residual (J)", "lost", "wall (s)");
+    for (long n = 1; n <= steps; ++n) {
+      sim.step();
+      const Energy e = energyOf(sim.hydro(), g);
+      hydro_work += e.hydro_power * dt;
+      e_min = std::min(e_min, e.mechanical);
+      e_max = std::max(e_max, e.mechanical);
+      const auto& bodies = sim.hydro().bodies();
+      for (std::size_t b = 0; b < bodies.size(); ++b) {
+        if (!finiteState(bodies[b]->rigidBody())) ++non_finite;
+        if (!was_lost[b] && lost(bodies[b]->rigidBody())) {
+          was_lost[b] = true;
+          ++lost_count;
+          std::printf("  lost %s at t = %.2f s\n", bodies[b]->name().c_str(), sim.time());
+        }
+      }
+      if (n % report_steps == 0 || n == steps) {
+        const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+        std::printf("%10.1f %14.5g %14.5g %14.5g %6d %10.1f\n", sim.time(), e.mechanical - e0.mechanical, hydro_work,
+                    e.mechanical - e0.mechanical - hydro_work, lost_count, wall);
+        std::fflush(stdout);
+      }
+    }
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+    std::printf("soak result: %.0f s simulated in %.1f s wall (%.2f x real time); non-finite body states %ld; "
+                "bodies lost %d; E - E0 in [%.4g, %.4g] J\n",
+                duration, wall, duration / wall, non_finite, lost_count, e_min - e0.mechanical, e_max - e0.mechanical);
+    return (non_finite == 0 && lost_count == 0) ? 0 : 1;
+  } catch (const bhydro::Error& e) {
+    std::fprintf(stderr, "bhydro_soak: %s\n", e.what());
+    return 1;
+  }
+}

@@ -1,0 +1,7 @@
+// libFuzzer: a .ply file through loadMesh (assimp's importer, then validateMesh). Seeds: corpus/mesh_ply/.
+#include "harness_support.h"
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  bhydro::fuzz::fuzzMeshFile(data, size, ".ply");
+  return 0;
+}

@@ -1,0 +1,36 @@
+// Shared pieces of the libFuzzer harnesses (fuzz/CMakeLists.txt, docs/development.md).
+// A harness hands the fuzzer's bytes to a reader as a file (the readers take paths) and accepts
+// one outcome besides success: a bhydro::Error. Anything else (another exception, a crash, a
+// sanitizer report, a hang past -timeout) is a finding.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace bhydro::fuzz {
+
+// A folder of this process (libFuzzer's -jobs/-workers run harnesses side by side).
+std::string scratchDir();
+
+// Writes bytes to scratchDir()/name (creating sub-folders); returns the path.
+std::string writeInput(const std::uint8_t* data, std::size_t size, const std::string& name);
+
+// The input split at NUL bytes into at most `max_parts` files' contents (a multi-file format:
+// WAMIT's .1/.3/.hst, a NEMOH folder). The last part keeps any further NUL bytes.
+std::vector<std::string> splitAtNul(const std::uint8_t* data, std::size_t size, std::size_t max_parts);
+
+// Writes each part to scratchDir()/names[i]; names without a part are removed, so that no file
+// of an earlier input is read with this one.
+void writeParts(const std::vector<std::string>& parts, const std::vector<std::string>& names);
+
+// Runs `read`; a bhydro::Error is the expected answer to a bad input and is swallowed.
+void expectCleanError(const std::function<void()>& read);
+
+// The mesh harnesses: the bytes as a file with this extension through loadMesh (assimp and
+// validateMesh).
+void fuzzMeshFile(const std::uint8_t* data, std::size_t size, const std::string& extension);
+
+}  // namespace bhydro::fuzz
