@@ -33,7 +33,8 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/waves/wave_kern
   PROPERTIES COMPILE_OPTIONS "${BHYDRO_KERNEL_FLAGS}" COMPILE_DEFINITIONS "${BHYDRO_NATIVE_EIGEN_DEFINITIONS}")
 # The panel solver's single-precision LU (the only user of Eigen with std::complex<float>, behind
 # an interface without Eigen types): vectorised for the build machine, no -ffast-math.
-set(BHYDRO_DENSE_LU_FLAGS -O3 -Wno-maybe-uninitialized)  # GCC 12 false positives in its AVX-512 headers
+# GCC 12 false positives in its AVX-512 headers (clang has no such warning)
+set(BHYDRO_DENSE_LU_FLAGS -O3 $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
 if(BHYDRO_NATIVE)
   list(APPEND BHYDRO_DENSE_LU_FLAGS -march=native)
 endif()

@@ -55,10 +55,11 @@ fuzz_stage() {
     local name; name="$(basename "$harness")"
     local corpus="$root/fuzz/corpus/${name#fuzz_}" work="$root/build-asan/fuzz-corpus/${name#fuzz_}"
     mkdir -p "$work"
+    local seeds=("$work"); [ -d "$corpus" ] && seeds+=("$corpus")
     printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds"
     # New inputs go to the work folder (the first one), never into the repository's corpus.
     if ! (cd "$findings" && "$harness" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
-            -print_final_stats=1 "$work" "$corpus" 2>"$findings/$name.log"); then
+            -print_final_stats=1 "${seeds[@]}" 2>"$findings/$name.log"); then
       ok=1
       tail -n 60 "$findings/$name.log"
     fi
