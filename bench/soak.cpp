@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
     const double g = -def.gravity.z();
     const auto wall0 = std::chrono::steady_clock::now();
     const Energy e0 = energyOf(sim.hydro(), g);
-    double e_min = e0.mechanical, e_max = e0.mechanical, hydro_work = 0.0;
+    double e_min = e0.mechanical, e_max = e0.mechanical, hydro_work = 0.0, residual_max = 0.0;
     long non_finite = 0;
     std::vector<bool> was_lost(sim.hydro().bodies().size(), false);
     int lost_count = 0;
@@ -152,6 +152,7 @@ int main(int argc, char** argv) {
       hydro_work += e.hydro_power * dt;
       e_min = std::min(e_min, e.mechanical);
       e_max = std::max(e_max, e.mechanical);
+      residual_max = std::max(residual_max, e.mechanical - e0.mechanical - hydro_work);
       const auto& bodies = sim.hydro().bodies();
       for (std::size_t b = 0; b < bodies.size(); ++b) {
         if (!finiteState(bodies[b]->rigidBody())) ++non_finite;
@@ -170,8 +171,10 @@ int main(int argc, char** argv) {
     }
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::printf("soak result: %.0f s simulated in %.1f s wall (%.2f x real time); non-finite body states %ld; "
-                "bodies lost %d; E - E0 in [%.4g, %.4g] J\n",
-                duration, wall, duration / wall, non_finite, lost_count, e_min - e0.mechanical, e_max - e0.mechanical);
+                "bodies lost %d; E - E0 in [%.4g, %.4g] J; W_hydro %.4g J; residual at the end %.4g J, largest %.4g J\n",
+                duration, wall, duration / wall, non_finite, lost_count, e_min - e0.mechanical, e_max - e0.mechanical,
+                hydro_work, sim.hydro().bodies().empty() ? 0.0 : energyOf(sim.hydro(), g).mechanical - e0.mechanical - hydro_work,
+                residual_max);
     return (non_finite == 0 && lost_count == 0) ? 0 : 1;
   } catch (const bhydro::Error& e) {
     std::fprintf(stderr, "bhydro_soak: %s\n", e.what());

@@ -37,9 +37,10 @@ release_stage() {
 }
 
 asan_stage() {
-  banner "asan: clang Release build with -fsanitize=address,undefined (+ fuzzer coverage) in build-asan/, then the whole suite under the sanitizers"
+  banner "asan: clang -O1 build with -fsanitize=address,undefined (+ fuzzer coverage) in build-asan/, then the whole suite under the sanitizers"
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
-        -DCMAKE_CXX_COMPILER=clang++ -DBHYDRO_FUZZ=ON -DBHYDRO_BUILD_BENCH=OFF >/dev/null || return 1
+        -DCMAKE_CXX_COMPILER=clang++ -DBHYDRO_FUZZ=ON -DBHYDRO_BUILD_BENCH=OFF \
+        "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" >/dev/null || return 1
   cmake --build "$root/build-asan" -j"$jobs" || return 1
   # Each test gets UBSAN_OPTIONS/ASAN_OPTIONS/LSAN_OPTIONS from tests/CMakeLists.txt.
   ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 2400 || return 1
