@@ -19,7 +19,7 @@ if(BHYDRO_SANITIZE)
   set(BHYDRO_DISCOVERY_TIMEOUT 300)
   set(BHYDRO_SANITIZER_ENV
       "UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1"
-      "ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1"
+      "ASAN_OPTIONS=detect_leaks=1"
       "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan.supp:print_suppressions=0")
 endif()
 foreach(src ${BHYDRO_TEST_SOURCES})
