@@ -74,8 +74,10 @@ json soakScene(double dt) {
 }
 
 struct Energy {
-  double mechanical = 0.0;  // J
+  double mechanical = 0.0;  // J, kinetic + potential
+  double kinetic = 0.0;     // J
   double hydro_power = 0.0; // W
+  double max_speed = 0.0;   // m/s, fastest CG
 };
 
 Energy energyOf(const bhydro::HydroWorld& world, double gravity) {
@@ -86,7 +88,10 @@ Energy energyOf(const bhydro::HydroWorld& world, double gravity) {
     const btVector3 v = rb->getLinearVelocity(), w = rb->getAngularVelocity();
     const btMatrix3x3 inv_i = rb->getInvInertiaTensorWorld();
     const btVector3 iw = inv_i.inverse() * w;
-    e.mechanical += 0.5 * m * v.length2() + 0.5 * w.dot(iw) + m * gravity * rb->getCenterOfMassPosition().z();
+    const double kinetic = 0.5 * m * v.length2() + 0.5 * w.dot(iw);
+    e.kinetic += kinetic;
+    e.mechanical += kinetic + m * gravity * rb->getCenterOfMassPosition().z();
+    e.max_speed = std::max(e.max_speed, double(v.length()));
     for (const auto& [name, wrench] : body->lastWrenches()) {
       e.hydro_power += wrench.force.x() * v.x() + wrench.force.y() * v.y() + wrench.force.z() * v.z() +
                        wrench.moment.x() * w.x() + wrench.moment.y() * w.y() + wrench.moment.z() * w.z();
@@ -145,7 +150,8 @@ int main(int argc, char** argv) {
     const long steps = std::lround(duration / dt), report_steps = std::max(1L, std::lround(report_every / dt));
     std::printf("soak: %zu bodies, %d wave components, dt %.4g s, %.0f s simulated (%ld steps)\n",
                 sim.hydro().bodies().size(), def.waves.irregular.components, dt, duration, steps);
-    std::printf("%10s %14s %14s %14s %6s %10s\n", "t (s)", "E - E0 (J)", "W_hydro (J)", "residual (J)", "lost", "wall (s)");
+    std::printf("%10s %14s %14s %14s %14s %10s %6s %10s\n", "t (s)", "E - E0 (J)", "kinetic (J)", "W_hydro (J)",
+                "residual (J)", "v_max m/s", "lost", "wall (s)");
     for (long n = 1; n <= steps; ++n) {
       sim.step();
       const Energy e = energyOf(sim.hydro(), g);
@@ -164,8 +170,8 @@ int main(int argc, char** argv) {
       }
       if (n % report_steps == 0 || n == steps) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
-        std::printf("%10.1f %14.5g %14.5g %14.5g %6d %10.1f\n", sim.time(), e.mechanical - e0.mechanical, hydro_work,
-                    e.mechanical - e0.mechanical - hydro_work, lost_count, wall);
+        std::printf("%10.1f %14.5g %14.5g %14.5g %14.5g %10.3g %6d %10.1f\n", sim.time(), e.mechanical - e0.mechanical,
+                    e.kinetic, hydro_work, e.mechanical - e0.mechanical - hydro_work, e.max_speed, lost_count, wall);
         std::fflush(stdout);
       }
     }
