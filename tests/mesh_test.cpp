@@ -153,6 +153,31 @@ TEST(MeshTest, LoadsPlyObjAndGltf) {
   EXPECT_NEAR(loadMesh(dir + "/s.gltf").signedVolume(), sphere.signedVolume(), 1e-5);
 }
 
+// Fuzz finding (fuzz/fuzz_mesh_ply): a binary PLY whose face list holds vertex indices far past
+// the 8 vertices crashed inside assimp's post-processing (a read out of bounds) before
+// validateMesh could see it. Now a bhydro::Error naming the file.
+TEST(MeshTest, PlyFaceIndexPastTheVerticesIsAnError) {
+  std::string data =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 8\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 2\nproperty list uchar int vertex_indices\nend_header\n";
+  for (int v = 0; v < 8; ++v) {
+    const float p[3] = {float(v & 1), float((v >> 1) & 1), float((v >> 2) & 1) - 0.5f};
+    data.append(reinterpret_cast<const char*>(p), sizeof p);
+  }
+  const int32_t faces[2][3] = {{0, 2, 1}, {0x3f000000, 4, 0x7fffff00}};
+  for (const auto& f : faces) {
+    data.push_back('\3');
+    data.append(reinterpret_cast<const char*>(f), sizeof f);
+  }
+  const std::string path = writeFile(scratchDir("mesh_ply_bad_index") + "/bad.ply", data);
+  try {
+    loadMesh(path);
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("bad.ply"), std::string::npos) << e.what();
+  }
+}
+
 TEST(MeshTest, UniformlyInvertedMeshIsFlippedWithWarning) {
   const std::string path = writeFile(scratchDir("mesh_inverted") + "/cube.stl", cubeStlAscii(true));
   MeshReport report;

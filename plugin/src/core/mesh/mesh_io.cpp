@@ -17,8 +17,11 @@ TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshVal
   if (std::filesystem::is_directory(path, ec)) throw Error("mesh file '" + path + "' is a directory");
   Assimp::Importer importer;
   // Node transforms are baked in; no welding here (validateMesh welds with our tolerance).
+  // aiProcess_ValidateDataStructure runs first and rejects what the importer let through (a
+  // face index past the vertex array of a malformed PLY, found by fuzz/fuzz_mesh_ply), which
+  // the later steps would otherwise read out of bounds.
   const aiScene* scene = importer.ReadFile(
-      path, aiProcess_Triangulate | aiProcess_PreTransformVertices);
+      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_PreTransformVertices);
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no triangle mesh in the file";
