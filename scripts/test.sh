@@ -59,7 +59,7 @@ fuzz_stage() {
     local seeds=("$work"); [ -d "$corpus" ] && seeds+=("$corpus")
     printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds"
     # New inputs go to the work folder (the first one), never into the repository's corpus.
-    if ! (cd "$findings" && "$harness" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+    if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
             -print_final_stats=1 "${seeds[@]}" 2>"$findings/$name.log"); then
       ok=1
       tail -n 60 "$findings/$name.log"
