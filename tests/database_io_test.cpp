@@ -238,6 +238,14 @@ TEST(DatabaseJson, StrictReaderNamesTheKey) {
   EXPECT_NE(e.find("expected 3 entries, got 4"), std::string::npos) << e;
 }
 
+// Fuzz finding (fuzz/fuzz_database_json): a number beyond double's range escaped as nlohmann's
+// out_of_range instead of a bhydro::Error naming the file.
+TEST(DatabaseJson, NumberOverflowIsAnErrorNamingTheFile) {
+  const std::string e = errorOf("{\"rho\": 8.881784197001252e3485645}");
+  EXPECT_NE(e.find("bad.json"), std::string::npos) << e;
+  EXPECT_NE(e.find("number overflow"), std::string::npos) << e;
+}
+
 TEST(DatabaseJson, RejectsNonFiniteBeforeWriting) {
   HydroDatabase db = syntheticDatabase();
   db.damping[2](1, 1) = std::nan("");

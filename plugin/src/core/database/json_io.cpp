@@ -211,6 +211,10 @@ HydroDatabase databaseFromJsonString(const std::string& text, const std::string&
       if (text[i] == '\n') ++line;
     throw Error("hydrodynamic database '" + source + "': JSON syntax error at line " + std::to_string(line) +
                 ": " + e.what());
+  } catch (const json::exception& e) {
+    // A number beyond double's range (1e999) is json::out_of_range, not a parse_error: found by
+    // fuzz/fuzz_database_json, where it escaped as a foreign exception without the file's name.
+    throw Error("hydrodynamic database '" + source + "': " + e.what());
   }
   if (!j.is_object()) throw Error("hydrodynamic database '" + source + "': the top level is not a JSON object");
   static const std::set<std::string> known = {
