@@ -268,6 +268,9 @@ MultiBodyDatabase multiBodyDatabaseFromJsonString(const std::string& text, const
       if (text[i] == '\n') ++line;
     throw Error("hydrodynamic database '" + source + "': JSON syntax error at line " + std::to_string(line) +
                 ": " + e.what());
+  } catch (const json::exception& e) {
+    // Any other nlohmann exception must not escape without the file's name (fuzz/fuzz_database_json).
+    throw Error("hydrodynamic database '" + source + "': " + e.what());
   }
   if (!j.is_object()) throw Error("hydrodynamic database '" + source + "': the top level is not a JSON object");
   static const std::set<std::string> known = {
