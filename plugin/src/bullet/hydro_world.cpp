@@ -363,6 +363,8 @@ void HydroWorld::checkRuntimeLimits(const FloatingBody& b, const BodyState& s, c
   m << "; the largest force component is '" << culprit << "' (" << largest
     << " m/s^2 on the hull): the simulation is unstable or its input is not physical (dt, mass, inertia, CG, database)";
   error_ = m.str();
+}
+
 // The rigid-body mass matrix of a body about its CG in world axes.
 Mat6 HydroWorld::rigidMass(const FloatingBody& b, const Mat3& R) const {
   Mat6 M = Mat6::Zero();

@@ -630,7 +630,8 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     // The weight of the water in its compartments and the flows through its openings
     // (docs/theory-flooding.md).
     if (!b.flooding.empty())
-      fb.addForceModel(std::make_unique<FloodingModel>(b.flooding, fb.meshToBody(), rho, g));
+      fb.addForceModel(std::make_unique<FloodingModel>(b.flooding, fb.meshToBody(), scene_.water.density,
+                                                      scene_.water.gravity));
     for (const auto& sp : b.springs) {
       const BodyState st = fb.state();
       if (sp.point_to_point) {
