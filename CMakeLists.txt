@@ -18,6 +18,7 @@ endif()
 option(BHYDRO_BUILD_TESTS "Build the unit tests" ON)
 option(BHYDRO_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(BHYDRO_BUILD_RENDER "Build the OSMesa off-screen renderer" ON)
+option(BHYDRO_BUILD_PYTHON "Build the Python module bhydro (when pybind11, python3-dev and numpy are found)" ON)
 option(BHYDRO_NATIVE "Vectorise the wave kernels for the build machine (-march=native)" ON)
 
 include(GNUInstallDirs)
@@ -36,6 +37,9 @@ if(BHYDRO_BUILD_TESTS)
 endif()
 if(BHYDRO_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(BHYDRO_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 # Package export: find_package(BulletHydro) gives BulletHydro::bhydro.
