@@ -53,10 +53,11 @@ def test_bem_equals_cli(hull_file, cli_database):
 
 def test_bem_physics_invariants(hull_file):
     db = bhydro.bem(hull_file, CG, omega=[1.0, 2.0], headings=(0, 90))
-    # Axisymmetric hull: A11 = A22, heave excitation independent of the heading, and the total
-    # excitation is Froude-Krylov + diffraction.
-    np.testing.assert_allclose(db["added_mass"][:, 0, 0], db["added_mass"][:, 1, 1], rtol=1e-6)
-    np.testing.assert_allclose(db["excitation"][0, :, 2], db["excitation"][1, :, 2], rtol=1e-6)
+    # Axisymmetric hull: A11 = A22 and a heave excitation independent of the heading, to the
+    # discretisation (16 panels around, triangulated: 0.4 % apart); the total excitation is
+    # Froude-Krylov + diffraction to round-off.
+    np.testing.assert_allclose(db["added_mass"][:, 0, 0], db["added_mass"][:, 1, 1], rtol=1e-2)
+    np.testing.assert_allclose(db["excitation"][0, :, 2], db["excitation"][1, :, 2], rtol=1e-2)
     np.testing.assert_allclose(db["excitation"], db["froude_krylov"] + db["diffraction"], rtol=1e-12, atol=1e-9)
     assert math.isinf(db["depth"])
     assert (db["damping"][:, 2, 2] > 0).all()
