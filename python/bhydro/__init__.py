@@ -14,6 +14,7 @@ numpy arrays:
     run(scene)                       bhydro run SCENE --out FILE.csv, as a structured array
     rao(scene, omega=... | kR=...)   bhydro rao SCENE --out FILE.json
     Simulation.render_frame()        one frame as an RGB array; render_clip(): bhydro render
+    sweep(sweep, out)                bhydro sweep SWEEP.json --out RESULTS.h5 (threads, resumable)
 
 Conventions (docs/conventions.md): SI units, z up, calm water at z = 0, heading beta travels
 towards (cos beta, sin beta), frequency-domain time factor exp(-i omega t), forces about the CG.
@@ -36,12 +37,16 @@ from ._bhydro import (  # noqa: F401  (the public API)
     has_render,
     hydrostatics,
     load_mesh,
+    sweep,
 )
 from . import _bhydro
 
+for _cls in (BodyState, Error, Mesh, Simulation):
+    _cls.__module__ = "bhydro"  # help() and reprs name the package, not the extension
+
 __all__ = [
     "BodyState", "Error", "Mesh", "Simulation", "bem", "check_mesh", "database_to_dataset",
-    "generate_mesh", "hydrostatics", "load_database", "load_mesh", "rao", "run", "save_database",
+    "generate_mesh", "hydrostatics", "load_database", "load_mesh", "rao", "run", "save_database", "sweep",
 ]
 
 DOF_NAMES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")

@@ -18,6 +18,7 @@ void bindHydrostatics(py::module_& m);
 void bindDatabase(py::module_& m);
 void bindSimulation(py::module_& m);
 void bindRender(py::module_& m);
+void bindSweep(py::module_& m);
 
 // A Mesh, or a path (str or os.PathLike) to a mesh file: the mesh validated with `options`
 // (a path: loadMesh; a Mesh: a validated copy), its report in `report`.

@@ -25,4 +25,5 @@ PYBIND11_MODULE(_bhydro, m) {
   bhydro::python::bindDatabase(m);
   bhydro::python::bindSimulation(m);
   bhydro::python::bindRender(m);
+  bhydro::python::bindSweep(m);
 }

@@ -153,15 +153,22 @@ void bindSimulation(py::module_& m) {
 A rigid body's state as the force models see it, world axes: position (of the CG, m),
 orientation (unit quaternion w, x, y, z), rpy (roll, pitch, yaw, rad, R = Rz Ry Rx), velocity
 (of the CG, m/s), angular_velocity (rad/s). Each is a numpy array (a copy).)doc")
-      .def_property_readonly("position", [](const BodyState& s) { return Vec3(s.pose.position); })
+      .def_property_readonly(
+          "position", [](const BodyState& s) { return Vec3(s.pose.position); }, "CG position, world, m (3).")
       .def_property_readonly("orientation",
                              [](const BodyState& s) {
                                const Quat& q = s.pose.orientation;
                                return Eigen::Vector4d(q.w(), q.x(), q.y(), q.z());
-                             })
-      .def_property_readonly("rpy", [](const BodyState& s) { return rollPitchYawFromQuaternion(s.pose.orientation); })
-      .def_property_readonly("velocity", [](const BodyState& s) { return Vec3(s.linear_velocity); })
-      .def_property_readonly("angular_velocity", [](const BodyState& s) { return Vec3(s.angular_velocity); })
+                             },
+                             "Orientation of the body axes, unit quaternion (w, x, y, z).")
+      .def_property_readonly(
+          "rpy", [](const BodyState& s) { return rollPitchYawFromQuaternion(s.pose.orientation); },
+          "Roll, pitch, yaw, rad (R = Rz(yaw) Ry(pitch) Rx(roll), docs/conventions.md).")
+      .def_property_readonly(
+          "velocity", [](const BodyState& s) { return Vec3(s.linear_velocity); }, "CG velocity, world, m/s (3).")
+      .def_property_readonly(
+          "angular_velocity", [](const BodyState& s) { return Vec3(s.angular_velocity); },
+          "Angular velocity, world axes, rad/s (3).")
       .def("__repr__", [](const BodyState& s) {
         return "<bhydro.BodyState position=" + std::string(py::repr(py::cast(Vec3(s.pose.position)))) + ">";
       });

@@ -130,6 +130,21 @@ void File::writeString(const std::string& dataset, const std::string& value) {
   if (H5Dwrite(d.id, st.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, v.data()) < 0) fail(dataset, "cannot write");
 }
 
+void File::writeStrings(const std::string& dataset, const std::vector<std::string>& values) {
+  QuietErrors quiet;
+  Handle lcpl(H5Pcreate(H5P_LINK_CREATE), H5Pclose);
+  H5Pset_create_intermediate_group(lcpl.id, 1);
+  Handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+  H5Tset_size(st.id, H5T_VARIABLE);
+  const hsize_t n = values.size();
+  Handle space(H5Screate_simple(1, &n, nullptr), H5Sclose);
+  Handle d(H5Dcreate2(id_, dataset.c_str(), st.id, space.id, lcpl.id, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  if (d.id < 0) fail(dataset, "cannot create");
+  std::vector<const char*> ptrs;
+  for (const auto& v : values) ptrs.push_back(v.c_str());
+  if (n > 0 && H5Dwrite(d.id, st.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, ptrs.data()) < 0) fail(dataset, "cannot write");
+}
+
 std::vector<double> File::readDoubles(const std::string& dataset, std::vector<hsize_t>* dims) const {
   if (!exists(dataset)) fail(dataset, "missing");
   QuietErrors quiet;

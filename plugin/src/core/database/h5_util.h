@@ -27,6 +27,8 @@ class File {
   void writeDoubles(const std::string& dataset, const std::vector<hsize_t>& dims, const double* data,
                     const std::string& description = "", const std::string& units = "");
   void writeString(const std::string& dataset, const std::string& value);
+  // A one-dimensional array of variable-length strings.
+  void writeStrings(const std::string& dataset, const std::vector<std::string>& values);
 
   // Reading: any numeric type converts to double. `dims` receives the dataspace dimensions
   // (empty for a scalar).
