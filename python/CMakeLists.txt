@@ -27,7 +27,9 @@ message(STATUS "bhydro Python module: ${Python3_EXECUTABLE} (Python ${Python3_VE
 
 set(BHYDRO_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/bhydro)
 file(GLOB BHYDRO_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
-pybind11_add_module(bhydro_python MODULE ${BHYDRO_PYTHON_SOURCES})
+# NO_EXTRAS: no link-time optimisation (pybind11's -flto link takes minutes on a loaded machine
+# and the bindings only forward to libbhydro) and no strip; visibility stays hidden.
+pybind11_add_module(bhydro_python MODULE NO_EXTRAS ${BHYDRO_PYTHON_SOURCES})
 target_link_libraries(bhydro_python PRIVATE bhydro nlohmann_json::nlohmann_json)
 if(TARGET bhydro_render)
   target_link_libraries(bhydro_python PRIVATE bhydro_render)

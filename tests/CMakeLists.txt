@@ -25,8 +25,9 @@ foreach(src ${BHYDRO_TEST_SOURCES})
     target_link_libraries(${name} PRIVATE ${HDF5_C_LIBRARIES})
   endif()
   add_dependencies(${name} bhydro_cli)
+  # A test that calls GTEST_SKIP (e.g. sweep_mpi_test without mpirun) is reported skipped.
   gtest_discover_tests(${name} WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR} DISCOVERY_TIMEOUT 60
-                       PROPERTIES TIMEOUT 600)
+                       PROPERTIES TIMEOUT 600 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 endforeach()
 
 # The exported package works for a downstream project: find_package(BulletHydro).

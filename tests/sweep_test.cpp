@@ -11,20 +11,13 @@
 #include "bhydro/csv_recorder.h"
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
+#include "sweep_test_support.h"
 #include "test_support.h"
 
 namespace bhydro {
 namespace {
 
-// A coarse cylinder in a regular wave, 0.3 s: cheap.
-const char* kScene = R"({
-  "waves": {"type": "regular", "amplitude": 0.2, "omega": 2.0},
-  "bodies": [{"name": "buoy",
-              "mesh": {"generator": "cylinder", "radius": 1.0, "draft": 1.0, "freeboard": 0.5,
-                       "circumferential": 12, "side_submerged": 2, "side_above": 1, "bottom_rings": 1, "deck_rings": 1},
-              "mass": 3220.0, "cg": [0, 0, -0.6], "gyration": [0.55, 0.55, 0.7]}],
-  "dt": 0.01, "duration": 0.3, "output_interval": 0.02
-})";
+const std::string kScene = test::sweepTestScene("0.3");
 
 std::string sweepJson(const std::string& vary, const std::string& extra = "") {
   return std::string(R"({"scene": "scene.json", "vary": )") + vary +
@@ -37,16 +30,7 @@ SweepDef writeSweep(const std::string& dir, const std::string& vary, const std::
   return parseSweep(sweepJson(vary, extra), dir + "/sweep.json", dir);
 }
 
-void expectSameResults(const SweepResults& a, const SweepResults& b) {
-  EXPECT_EQ(a.case_values, b.case_values);
-  EXPECT_EQ(a.status, b.status);
-  EXPECT_EQ(a.errors, b.errors);
-  ASSERT_EQ(a.stats.size(), b.stats.size());
-  for (std::size_t s = 0; s < a.stats.size(); ++s) {
-    EXPECT_EQ(a.stats[s].values, b.stats[s].values) << a.stats[s].column << " " << a.stats[s].stat;  // bit for bit
-    EXPECT_EQ(a.spectrum_omega[s], b.spectrum_omega[s]);
-  }
-}
+void expectSameResults(const SweepResults& a, const SweepResults& b) { test::expectSameSweepResults(a, b); }
 
 TEST(Sweep, GridVariesTheLastPointerFastestAndZipPairs) {
   SweepDef s;

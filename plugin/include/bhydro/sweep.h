@@ -43,6 +43,36 @@ struct SweepSettings {
   std::function<void(std::size_t done, std::size_t total, std::size_t failed)> progress;
 };
 
+// One case's outcome: what the runner records in the results (and what an MPI rank sends to
+// rank 0 in bhydro sweep).
+struct SweepCaseOutcome {
+  std::string error;                                // "" done; else why the case failed
+  std::vector<std::vector<double>> stats;           // [stat index] (outputs' stats in order); empty on failure
+  std::vector<std::vector<double>> spectrum_omega;  // [stat index]: rad/s of a "spectrum", else empty
+};
+
+// Runs single cases of a sweep: the scene file read once (an Error if it cannot be read); run()
+// never throws for a failing case, it returns the message in the outcome. Thread-safe (const).
+class SweepCaseRunner {
+ public:
+  explicit SweepCaseRunner(const SweepDef& sweep);
+  SweepCaseOutcome run(std::size_t case_index) const;
+  const std::vector<std::vector<double>>& cases() const { return cases_; }
+
+ private:
+  const SweepDef& sweep_;
+  std::string scene_text_;  // the scene's JSON
+  std::string base_dir_;
+  std::vector<std::vector<double>> cases_;
+};
+
+// The pieces of runSweep for runners that spread cases over processes (bhydro sweep under MPI):
+// the results file resumed (its done cases kept; a file of another sweep is an Error) or started;
+// the cases left to run (not done, at most max_cases of them when >= 0); one outcome recorded.
+SweepResults openSweepResults(const SweepDef& sweep, const std::string& out_path);
+std::vector<std::size_t> pendingSweepCases(const SweepResults& results, long max_cases = -1);
+void recordSweepCase(SweepResults& results, std::size_t case_index, const SweepCaseOutcome& outcome);
+
 // Runs the cases not yet done in `out_path` (a rerun resumes: the file's done cases are kept; a
 // file of another sweep is an error) and writes the file after every case. A case that fails
 // (bad parameter, unstable run, unknown column) is recorded with its message; the others go on.

@@ -70,12 +70,7 @@ std::vector<double> statistic(const std::string& stat, const std::vector<double>
   return {stat == "std" ? sd : 4.0 * sd};
 }
 
-struct CaseOutcome {
-  std::vector<std::vector<double>> stats;     // [stat index]
-  std::vector<std::vector<double>> spectrum_omega;
-};
-
-CaseOutcome runCase(const json& scene_json, const SweepDef& sweep, const std::vector<double>& values,
+SweepCaseOutcome runCase(const json& scene_json, const SweepDef& sweep, const std::vector<double>& values,
                     std::size_t index, const std::string& base_dir, std::size_t stat_count) {
   const SceneDef scene = caseScene(scene_json, sweep, values, index, base_dir);
   Simulation sim(scene);
@@ -105,7 +100,7 @@ CaseOutcome runCase(const json& scene_json, const SweepDef& sweep, const std::ve
       series[k].push_back(row[column_index[k]]);
     }
   }
-  CaseOutcome out;
+  SweepCaseOutcome out;
   out.spectrum_omega.assign(stat_count, {});
   for (std::size_t k = 0; k < sweep.outputs.size(); ++k) {
     if (series[k].empty())
@@ -222,19 +217,47 @@ std::vector<std::vector<double>> sweepCases(const SweepDef& s) {
   return cases;
 }
 
-SweepResults runSweep(const SweepDef& sweep, const std::string& out_path, const SweepSettings& settings) {
-  json scene_json;
+namespace {
+
+json parseSceneText(const std::string& text, const std::string& path) {
   try {
-    scene_json = json::parse(readText(sweep.scene_path, "scene"));
+    return json::parse(text);
   } catch (const json::parse_error& e) {
-    throw Error("scene '" + sweep.scene_path + "': not valid JSON: " + e.what());
+    throw Error("scene '" + path + "': not valid JSON: " + e.what());
   }
-  const std::string dir = std::filesystem::path(sweep.scene_path).parent_path().string();
-  const std::string base_dir = dir.empty() ? "." : dir;
+}
+
+std::vector<std::pair<std::string, std::string>> requestedStats(const SweepDef& sweep) {
   std::vector<std::pair<std::string, std::string>> requested;
   for (const auto& o : sweep.outputs)
     for (const auto& st : o.stats) requested.emplace_back(o.column, st);
+  return requested;
+}
 
+}  // namespace
+
+SweepCaseRunner::SweepCaseRunner(const SweepDef& sweep)
+    : sweep_(sweep), scene_text_(readText(sweep.scene_path, "scene")), cases_(sweepCases(sweep)) {
+  parseSceneText(scene_text_, sweep.scene_path);  // a scene that is not JSON fails the whole sweep
+  const std::string dir = std::filesystem::path(sweep.scene_path).parent_path().string();
+  base_dir_ = dir.empty() ? "." : dir;
+}
+
+SweepCaseOutcome SweepCaseRunner::run(std::size_t c) const {
+  std::size_t stat_count = 0;
+  for (const auto& o : sweep_.outputs) stat_count += o.stats.size();
+  try {
+    return runCase(parseSceneText(scene_text_, sweep_.scene_path), sweep_, cases_.at(c), c, base_dir_, stat_count);
+  } catch (const std::exception& e) {
+    SweepCaseOutcome failed;
+    failed.error = e.what();
+    if (failed.error.empty()) failed.error = "unknown error";
+    return failed;
+  }
+}
+
+SweepResults openSweepResults(const SweepDef& sweep, const std::string& out_path) {
+  const auto requested = requestedStats(sweep);
   const auto cases = sweepCases(sweep);
   const std::size_t C = cases.size();
   SweepResults r;
@@ -242,18 +265,44 @@ SweepResults runSweep(const SweepDef& sweep, const std::string& out_path, const 
     r = loadSweepResults(out_path, sweep.pointers, requested);
     if (r.case_values != cases)
       throw Error("sweep results '" + out_path + "' hold another sweep (other cases): remove the file or choose another");
-  } else {
-    r.pointers = sweep.pointers;
-    r.case_values = cases;
-    r.status.assign(C, -1);
-    r.errors.assign(C, "");
-    r.spectrum_omega.assign(requested.size(), {});
-    for (const auto& [column, stat] : requested) r.stats.push_back({column, stat, std::vector<std::vector<double>>(C)});
+    return r;
   }
+  r.pointers = sweep.pointers;
+  r.case_values = cases;
+  r.status.assign(C, -1);
+  r.errors.assign(C, "");
+  r.spectrum_omega.assign(requested.size(), {});
+  for (const auto& [column, stat] : requested) r.stats.push_back({column, stat, std::vector<std::vector<double>>(C)});
+  return r;
+}
+
+std::vector<std::size_t> pendingSweepCases(const SweepResults& r, long max_cases) {
   std::vector<std::size_t> todo;
-  for (std::size_t c = 0; c < C; ++c)
+  for (std::size_t c = 0; c < r.caseCount(); ++c)
     if (r.status[c] != 0) todo.push_back(c);
-  if (settings.max_cases >= 0 && todo.size() > static_cast<std::size_t>(settings.max_cases)) todo.resize(settings.max_cases);
+  if (max_cases >= 0 && todo.size() > static_cast<std::size_t>(max_cases)) todo.resize(max_cases);
+  return todo;
+}
+
+void recordSweepCase(SweepResults& r, std::size_t c, const SweepCaseOutcome& outcome) {
+  const bool ok = outcome.error.empty();
+  if (ok && (outcome.stats.size() != r.stats.size() || outcome.spectrum_omega.size() != r.stats.size()))
+    throw Error("sweep case " + std::to_string(c) + ": " + std::to_string(outcome.stats.size()) +
+                " statistics for a file of " + std::to_string(r.stats.size()));
+  r.status[c] = ok ? 0 : 1;
+  r.errors[c] = outcome.error;
+  for (std::size_t s = 0; s < r.stats.size(); ++s) {
+    r.stats[s].values[c] = ok ? outcome.stats[s] : std::vector<double>{};
+    // The longest record's frequencies (rows of shorter records are NaN-padded in the file).
+    if (ok && outcome.spectrum_omega[s].size() > r.spectrum_omega[s].size()) r.spectrum_omega[s] = outcome.spectrum_omega[s];
+  }
+}
+
+SweepResults runSweep(const SweepDef& sweep, const std::string& out_path, const SweepSettings& settings) {
+  const SweepCaseRunner runner(sweep);
+  SweepResults r = openSweepResults(sweep, out_path);
+  const std::size_t C = r.caseCount();
+  const std::vector<std::size_t> todo = pendingSweepCases(r, settings.max_cases);
 
   std::mutex mutex;
   std::size_t finished = 0, failed = 0;  // of the cases not run now
@@ -271,24 +320,11 @@ SweepResults runSweep(const SweepDef& sweep, const std::string& out_path, const 
   auto worker = [&] {
     for (std::size_t k = next++; k < todo.size(); k = next++) {
       const std::size_t c = todo[k];
-      CaseOutcome outcome;
-      std::string error;
-      try {
-        outcome = runCase(scene_json, sweep, cases[c], c, base_dir, requested.size());
-      } catch (const std::exception& e) {
-        error = e.what();
-      }
+      const SweepCaseOutcome outcome = runner.run(c);
       std::lock_guard<std::mutex> lock(mutex);
-      r.status[c] = error.empty() ? 0 : 1;
-      r.errors[c] = error;
-      for (std::size_t s = 0; s < requested.size(); ++s) {
-        r.stats[s].values[c] = error.empty() ? outcome.stats[s] : std::vector<double>{};
-        if (error.empty() && !outcome.spectrum_omega[s].empty() &&
-            outcome.spectrum_omega[s].size() > r.spectrum_omega[s].size())
-          r.spectrum_omega[s] = outcome.spectrum_omega[s];
-      }
+      recordSweepCase(r, c, outcome);
       ++finished;
-      if (!error.empty()) ++failed;
+      if (!outcome.error.empty()) ++failed;
       try {
         saveSweepResults(r, out_path);
       } catch (const std::exception& e) {
