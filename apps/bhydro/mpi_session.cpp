@@ -1,7 +1,9 @@
 // MPI for the bhydro program (mpi_session.h).
 #include "mpi_session.h"
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #ifdef BHYDRO_HAVE_MPI
 #include <mpi.h>
@@ -43,7 +45,18 @@ MpiSession::MpiSession() {
   MPI_Comm_size(MPI_COMM_WORLD, &size_);
 }
 
-MpiSession::~MpiSession() { MPI_Finalize(); }
+MpiSession::~MpiSession() {
+  // The ranks that finish first wait for the others in a polled barrier (napping, not spinning
+  // as MPI_Finalize's own synchronisation would, on cores the others still need).
+  MPI_Request barrier;
+  MPI_Ibarrier(MPI_COMM_WORLD, &barrier);
+  for (int done = 0;;) {
+    MPI_Test(&barrier, &done, MPI_STATUS_IGNORE);
+    if (done) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  MPI_Finalize();
+}
 
 void MpiSession::broadcast(std::string& text) const {
   unsigned long long n = text.size();
@@ -71,8 +84,14 @@ void MpiSession::send(const std::vector<double>& values, const std::string& text
 }
 
 int MpiSession::receiveAny(std::vector<double>& values, std::string& text) const {
+  // Polled, with a nap between polls: a blocking MPI_Probe busy-waits in Open MPI and would take
+  // a core from rank 0's own cases (its worker thread) while it waits for the other ranks.
   MPI_Status status;
-  MPI_Probe(MPI_ANY_SOURCE, kTagValues, MPI_COMM_WORLD, &status);
+  for (int arrived = 0;;) {
+    MPI_Iprobe(MPI_ANY_SOURCE, kTagValues, MPI_COMM_WORLD, &arrived, &status);
+    if (arrived) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
   const int source = status.MPI_SOURCE;
   int n = 0;
   MPI_Get_count(&status, MPI_DOUBLE, &n);

@@ -30,7 +30,8 @@ class MpiSession {
   void broadcast(std::vector<double>& values) const;
   // Collective: true on every rank when `flag` is true on any.
   bool any(bool flag) const;
-  // Point to point, tagged: doubles then text, received from any rank (the source returned).
+  // Point to point, tagged: doubles then text, received from any rank (the source returned;
+  // waits by polling every 5 ms, leaving the core to the caller's other threads).
   void send(const std::vector<double>& values, const std::string& text, int dest) const;
   int receiveAny(std::vector<double>& values, std::string& text) const;
   // Ends every rank (a fatal error on one rank that the others cannot learn of).
