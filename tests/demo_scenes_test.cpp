@@ -15,13 +15,6 @@
 namespace bhydro::demos {
 namespace {
 
-std::string readFile(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
 TEST(DemoScenes, TheRequiredDemosAreRegistered) {
   for (const char* name : {"harbour", "debris", "moored_buoys", "seed_cylinder", "steep_wave"})
     EXPECT_NE(findDemo(name), nullptr) << name;
@@ -32,7 +25,7 @@ TEST(DemoScenes, TheRequiredDemosAreRegistered) {
 TEST(DemoScenes, CommittedSceneFilesMatchTheDemos) {
   for (const Demo* d : allDemos()) {
     const std::string path = test::sourcePath("demos/scenes/" + d->name + ".json");
-    EXPECT_EQ(readFile(path), sceneText(*d)) << path << " is stale: run bhydro demos --write-scenes demos/scenes";
+    EXPECT_EQ(test::readFile(path), sceneText(*d)) << path << " is stale: run bhydro demos --write-scenes demos/scenes";
     // And the file loads as a scene by itself.
     EXPECT_NO_THROW(loadScene(path)) << path;
   }

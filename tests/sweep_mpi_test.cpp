@@ -4,14 +4,9 @@
 // when mpirun is absent or bhydro was built without MPI.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
-
-#include <cstdio>
-#include <cstdlib>
-
 #include "bhydro/sweep.h"
+#include "mpi_test_support.h"
 #include "sweep_test_support.h"
-#include "test_support.h"
 
 namespace bhydro {
 namespace {
@@ -20,17 +15,6 @@ namespace {
 const char* kSweep = R"({"scene": "scene.json", "vary": {"/waves/amplitude": [0.1, 0.2, 0.3], "/bodies/0/mass": [3220, -5]},
   "outputs": [{"column": "buoy.z", "stats": ["mean", "std", "min", "max", "significant", "series"]},
               {"column": "buoy.froude_krylov.fz", "stats": ["mean", "spectrum"]}]})";
-
-// mpirun as root needs the two OMPI variables; --oversubscribe: more ranks than free cores.
-std::string mpirun(int ranks, const std::string& args) {
-  return "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 mpirun --oversubscribe -n " +
-         std::to_string(ranks) + " " + test::cliPath() + " " + args + " 2>&1";
-}
-
-bool mpiUsable() {
-  if (std::system("command -v mpirun >/dev/null 2>&1") != 0) return false;
-  return test::runCli("sweep --help").output.find("MPI: built in") != std::string::npos;
-}
 
 SweepResults load(const SweepDef& sweep, const std::string& path) {
   std::vector<std::pair<std::string, std::string>> requested;
@@ -46,26 +30,15 @@ SweepDef writeSweep(const std::string& dir) {
   return loadSweep(dir + "/sweep.json");
 }
 
-int run(const std::string& command, std::string* output = nullptr) {
-  std::string text;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return -1;
-  char buffer[4096];
-  while (std::size_t n = fread(buffer, 1, sizeof buffer, pipe)) text.append(buffer, n);
-  const int status = pclose(pipe);
-  if (output) *output = text;
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
 TEST(SweepMpi, OneRankTwoRanksAndThreadsWriteTheSameFile) {
-  if (!mpiUsable()) GTEST_SKIP() << "mpirun absent or bhydro built without MPI";
+  if (!test::mpiUsable()) GTEST_SKIP() << "mpirun absent or bhydro built without MPI";
   const std::string dir = test::scratchDir("sweep_mpi_same");
   const SweepDef sweep = writeSweep(dir);
   const std::string args = "sweep " + dir + "/sweep.json --quiet --out " + dir;
   ASSERT_EQ(test::runCli(args + "/threads.h5 --threads 2").exit_code, 0);
   std::string out;
-  ASSERT_EQ(run(mpirun(1, args + "/one.h5"), &out), 0) << out;
-  ASSERT_EQ(run(mpirun(2, args + "/two.h5"), &out), 0) << out;
+  ASSERT_EQ(test::runCommand(test::mpirunCli(1, args + "/one.h5"), &out), 0) << out;
+  ASSERT_EQ(test::runCommand(test::mpirunCli(2, args + "/two.h5"), &out), 0) << out;
   EXPECT_NE(out.find("6 cases, 3 done, 3 failed"), std::string::npos) << out;  // printed once, by rank 0
   const SweepResults threads = load(sweep, dir + "/threads.h5");
   ASSERT_EQ(threads.status, (std::vector<int>{0, 1, 0, 1, 0, 1}));
@@ -76,21 +49,21 @@ TEST(SweepMpi, OneRankTwoRanksAndThreadsWriteTheSameFile) {
 }
 
 TEST(SweepMpi, AnInterruptedSweepOverTwoRanksResumes) {
-  if (!mpiUsable()) GTEST_SKIP() << "mpirun absent or bhydro built without MPI";
+  if (!test::mpiUsable()) GTEST_SKIP() << "mpirun absent or bhydro built without MPI";
   const std::string dir = test::scratchDir("sweep_mpi_resume");
   const SweepDef sweep = writeSweep(dir);
   const std::string args = "sweep " + dir + "/sweep.json --quiet --out " + dir;
   std::string out;
   ASSERT_EQ(test::runCli(args + "/whole.h5 --threads 2").exit_code, 0);
   // Three cases, as a job killed on the way would have left the file; then the rest.
-  ASSERT_EQ(run(mpirun(2, args + "/resumed.h5 --max-cases 3"), &out), 0) << out;
+  ASSERT_EQ(test::runCommand(test::mpirunCli(2, args + "/resumed.h5 --max-cases 3"), &out), 0) << out;
   EXPECT_EQ(load(sweep, dir + "/resumed.h5").status, (std::vector<int>{0, 1, 0, -1, -1, -1}));
-  ASSERT_EQ(run(mpirun(2, args + "/resumed.h5"), &out), 0) << out;
+  ASSERT_EQ(test::runCommand(test::mpirunCli(2, args + "/resumed.h5"), &out), 0) << out;
   test::expectSameSweepResults(load(sweep, dir + "/resumed.h5"), load(sweep, dir + "/whole.h5"), "resumed");
   // A file of another sweep is refused on every rank, with rank 0's message.
   test::writeFile(dir + "/other.json", R"({"scene": "scene.json", "vary": {"/waves/amplitude": [0.5]},
     "outputs": [{"column": "buoy.z", "stats": ["mean"]}]})");
-  EXPECT_NE(run(mpirun(2, "sweep " + dir + "/other.json --quiet --out " + dir + "/whole.h5"), &out), 0);
+  EXPECT_NE(test::runCommand(test::mpirunCli(2, "sweep " + dir + "/other.json --quiet --out " + dir + "/whole.h5"), &out), 0);
   EXPECT_NE(out.find("another sweep"), std::string::npos) << out;
 }
 

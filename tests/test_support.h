@@ -13,6 +13,8 @@ std::string cliPath();
 std::string scratchDir(const std::string& name);
 // Writes text to a file (creating directories) and returns the path.
 std::string writeFile(const std::string& path, const std::string& text);
+// The bytes of a file ("" when it cannot be read).
+std::string readFile(const std::string& path);
 
 struct CommandResult {
   int exit_code = 0;

@@ -12,8 +12,10 @@
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
 #include "bhydro/mesh.h"
+#include "bem_mpi.h"
 #include "cli_util.h"
 #include "command_registry.h"
+#include "mpi_session.h"
 
 namespace bhydro::cli {
 namespace {
@@ -123,7 +125,19 @@ int run(const Options& o) {
     std::cerr << "bhydro: warning: the CG (" << o.cg << ") lies outside the hull '" << o.mesh << "'\n";
   }
   bem::validateBemOptions(b);
-  const HydroDatabase db = bem::solveHydroDatabase(hull, b);
+  HydroDatabase db;
+  if (launchedByMpi()) {  // the frequencies over the MPI ranks, rank 0 writes (bem_mpi.h)
+#ifdef BHYDRO_HAVE_MPI
+    bool is_root = true;
+    db = solveHydroDatabaseOverRanks(hull, b, &is_root);
+    if (!is_root) return 0;
+#else
+    throw Error("bhydro bem: started by an MPI launcher, but this bhydro was built without MPI "
+                "(install libopenmpi-dev and rebuild)");
+#endif
+  } else {
+    db = bem::solveHydroDatabase(hull, b);
+  }
   saveDatabase(db, o.out);
   if (!o.quiet) std::cerr << "bhydro: wrote " << o.out << " (" << db.omega.size() << " frequencies, " << db.heading.size()
                           << " headings)\n";
