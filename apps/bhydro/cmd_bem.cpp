@@ -147,6 +147,9 @@ int run(const Options& o) {
 const bool registered = registerCommand(
     {"bem", "Frequency-domain panel solver: added mass, damping, excitation, RAOs", [](CLI::App& app) -> CommandRunner {
        auto o = std::make_shared<Options>();
+       app.footer(mpiBuiltIn() ? "MPI: built in. `mpirun -n R bhydro bem ...` deals the frequencies over R ranks, rank 0 "
+                                 "writes the database (the same file as one process)."
+                               : "MPI: not built in (this bhydro was built without libopenmpi-dev).");
        app.add_option("mesh", o->mesh, "Closed hull mesh (calm water at z = 0)")->required();
        app.add_option("--cg", o->cg, "CG (reference point) in mesh coordinates, X,Y,Z (m)")->required();
        app.add_option("--depth", o->depth, "Water depth: inf (default) or metres; a hull may stand on the bed (its base panels there are dropped)");

@@ -17,3 +17,6 @@ OUT=${OUT:-$SLURM_SUBMIT_DIR/results.h5}          # written by rank 0 only
 
 # srun starts the ranks (PMI/PMIx); `mpirun -n $SLURM_NTASKS` works as well under Open MPI.
 srun bhydro sweep "$SWEEP" --out "$OUT" --quiet
+
+# A panel-solver database the same way (its frequencies dealt over the ranks, rank 0 writes):
+# srun bhydro bem hull.obj --cg 0,0,-1 --omega 0.2:3:64 --heading 0,45,90 --quiet --out hull.h5
