@@ -3,7 +3,8 @@
 set -euo pipefail
 packages=(cmake g++ make pkg-config libbullet-dev libeigen3-dev libassimp-dev libosmesa6-dev libgtest-dev
           libbenchmark-dev libfftw3-dev nlohmann-json3-dev libcli11-dev libhdf5-dev libstb-dev ffmpeg
-          python3-matplotlib pybind11-dev python3-dev python3-numpy python3-pytest)
+          python3-matplotlib pybind11-dev python3-dev python3-numpy python3-pytest
+          openmpi-bin libopenmpi-dev)  # MPI: bhydro sweep and bhydro bem under mpirun (optional at build time)
 # Optional: xarray for bhydro.bem(..., as_dataset=True) (a Debian package where the release has it).
 apt-cache show python3-xarray >/dev/null 2>&1 && packages+=(python3-xarray)
 missing=()
