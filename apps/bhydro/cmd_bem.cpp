@@ -13,8 +13,10 @@
 #include "bhydro/error.h"
 #include "bhydro/limits.h"
 #include "bhydro/mesh.h"
+#include "bem_mpi.h"
 #include "cli_util.h"
 #include "command_registry.h"
+#include "mpi_session.h"
 
 namespace bhydro::cli {
 namespace {
@@ -132,7 +134,19 @@ int run(const Options& o) {
     std::cerr << "bhydro: warning: the CG (" << o.cg << ") lies outside the hull '" << o.mesh << "'\n";
   }
   bem::validateBemOptions(b);
-  const HydroDatabase db = bem::solveHydroDatabase(hull, b);
+  HydroDatabase db;
+  if (launchedByMpi()) {  // the frequencies over the MPI ranks, rank 0 writes (bem_mpi.h)
+#ifdef BHYDRO_HAVE_MPI
+    bool is_root = true;
+    db = solveHydroDatabaseOverRanks(hull, b, &is_root);
+    if (!is_root) return 0;
+#else
+    throw Error("bhydro bem: started by an MPI launcher, but this bhydro was built without MPI "
+                "(install libopenmpi-dev and rebuild)");
+#endif
+  } else {
+    db = bem::solveHydroDatabase(hull, b);
+  }
   saveDatabase(db, o.out);
   if (!o.quiet) std::cerr << "bhydro: wrote " << o.out << " (" << db.omega.size() << " frequencies, " << db.heading.size()
                           << " headings)\n";
@@ -142,6 +156,9 @@ int run(const Options& o) {
 const bool registered = registerCommand(
     {"bem", "Frequency-domain panel solver: added mass, damping, excitation, RAOs", [](CLI::App& app) -> CommandRunner {
        auto o = std::make_shared<Options>();
+       app.footer(mpiBuiltIn() ? "MPI: built in. `mpirun -n R bhydro bem ...` deals the frequencies over R ranks, rank 0 "
+                                 "writes the database (the same file as one process)."
+                               : "MPI: not built in (this bhydro was built without libopenmpi-dev).");
        app.add_option("mesh", o->mesh, "Closed hull mesh (calm water at z = 0)")->required();
        app.add_option("--cg", o->cg, "CG (reference point) in mesh coordinates, X,Y,Z (m)")->required();
        app.add_option("--depth", o->depth, "Water depth: inf (default) or metres; a hull may stand on the bed (its base panels there are dropped)");
