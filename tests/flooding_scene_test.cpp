@@ -12,6 +12,7 @@
 #include "bhydro/flooding.h"
 #include "bhydro/scene.h"
 #include "bhydro/stability.h"
+#include "reference/torricelli_filling.h"
 
 namespace bhydro {
 namespace {
@@ -39,28 +40,18 @@ TEST(FloodingSceneTest, TorricelliFilling) {
     "dt": 0.01, "duration": 90})",
                                     "torricelli.json");
   Simulation sim(scene);
+  const double a_c = 4.0, h_out = 2.0;
+  reference::TorricelliFillingDef def;
+  def.compartment_area = a_c, def.hole_area = 0.04, def.discharge_coefficient = 0.6, def.hole_depth = h_out;
+  def.max_time = 100.0;
+  const reference::TorricelliFilling r = reference::runTorricelliFilling(sim, def);
   FloodingModel& m = floodingOf(sim);
-  const double a_c = 4.0, a = 0.04, cd = 0.6, h_out = 2.0, dt = 0.01;
-  const double k = cd * a * std::sqrt(2 * g) / (2 * a_c);
-  double summed = 0.0, worst = 0.0;
-  int steps = 0;
-  while (m.compartment(0).volume < 0.95 * a_c * h_out) {
-    sim.step();
-    summed += m.openingFlow(0) * dt;
-    ++steps;
-    const double t = sim.time();
-    const double h = m.compartment(0).level + h_out;  // the box is held at its mesh origin
-    const double exact = h_out - std::pow(std::sqrt(h_out) - k * t, 2);
-    worst = std::max(worst, std::abs(h - exact) / exact);
-    ASSERT_LT(t, 100.0);
-  }
-  RecordProperty("worst_relative_error_of_h", std::to_string(worst));
-  RecordProperty("conservation_relative", std::to_string(std::abs(summed - m.compartment(0).volume) / m.compartment(0).volume));
-  EXPECT_GT(steps, 5000);
-  EXPECT_LT(worst, 0.005);
-  const double v = m.compartment(0).volume;
-  EXPECT_NEAR(summed, v, 1e-9 * v);
-  EXPECT_NEAR(m.compartment(0).level + h_out, v / a_c, 1e-9);
+  RecordProperty("worst_relative_error_of_h", std::to_string(r.worst_relative_error));
+  RecordProperty("conservation_relative", std::to_string(std::abs(r.summed_flow_volume - r.volume) / r.volume));
+  EXPECT_GT(r.steps, 5000);
+  EXPECT_LT(r.worst_relative_error, 0.005);
+  EXPECT_NEAR(r.summed_flow_volume, r.volume, 1e-9 * r.volume);
+  EXPECT_NEAR(m.compartment(0).level + h_out, r.volume / a_c, 1e-9);
 }
 
 // The box barge 20 x 6 x 3 m floating at 1 m draft, a full-breadth midship compartment 4 m long
