@@ -9,16 +9,12 @@
 #include <cmath>
 #include <sstream>
 
+#include "bullet_conversions.h"
 #include "bhydro/error.h"
 #include "bhydro/froude_krylov_model.h"
 
 namespace bhydro {
 namespace {
-
-Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
-btVector3 toBullet(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-Quat toEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
-btQuaternion toBullet(const Quat& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
 
 // Rotation of a 6x6 quantity (force and moment, or translation and rotation): diag(R, R).
 Mat6 blockRotation(const Mat3& R) {

@@ -9,15 +9,11 @@
 #include <memory>
 #include <sstream>
 
+#include "bullet_conversions.h"
 #include "bhydro/error.h"
 
 namespace bhydro {
 namespace {
-
-Vec3 toEigen(const btVector3& v) { return Vec3(v.x(), v.y(), v.z()); }
-btVector3 toBullet(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-Quat toEigen(const btQuaternion& q) { return Quat(q.w(), q.x(), q.y(), q.z()); }
-btQuaternion toBullet(const Quat& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
 
 enum class JointType { kFixed, kHinge, kSlider, kBall };
 

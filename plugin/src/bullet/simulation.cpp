@@ -17,6 +17,7 @@
 #include "bhydro/radiation_kernel.h"
 #include "bhydro/radiation_models.h"
 #include "bhydro/state_space_fit.h"
+#include "bullet_conversions.h"
 #include "bhydro/error.h"
 #include "bhydro/ferry_compartments.h"
 #include "bhydro/hydrostatics.h"
@@ -28,9 +29,6 @@
 
 namespace bhydro {
 namespace {
-
-btVector3 toBullet(const Vec3& v) { return btVector3(v.x(), v.y(), v.z()); }
-btQuaternion toBullet(const Quat& q) { return btQuaternion(q.x(), q.y(), q.z(), q.w()); }
 
 Quat orientationFromDegrees(const Vec3& deg) {
   const double r = kPi / 180.0;
