@@ -16,56 +16,19 @@
 #include "bhydro/radiation_kernel.h"
 #include "bhydro/scene.h"
 #include "bhydro/spectral_analysis.h"
+#include "point_absorber_scene.h"
 
 namespace bhydro {
 namespace {
 
-// Float: ring of radii 2 m and 4 m, draft 1.5 m; spar: cylinder of radius 1 m, draft 8 m.
-// Coarse panels so the whole check runs in seconds.
-const char* kFloat = R"({"generator": "annulus", "inner_radius": 2, "outer_radius": 4, "draft": 1.5, "freeboard": 1,
-                         "circumferential": 16, "side_submerged": 2, "side_above": 1, "radial": 2})";
-const char* kSpar = R"({"generator": "cylinder", "radius": 1, "draft": 8, "freeboard": 2, "circumferential": 12,
-                        "side_submerged": 6, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
-const double kFloatMass = 1025.0 * kPi * (16.0 - 4.0) * 1.5;  // floats at its design draft
-const double kSparMass = 1025.0 * kPi * 8.0;
-const double kPtoDamping = 1.5e5, kPtoStiffness = 2.0e4;  // N s/m, N/m
-
-std::string scene(double omega, double amplitude, double dt) {
-  const std::string w = std::to_string(omega), a = std::to_string(amplitude);
-  return R"({"waves": {"type": "regular", "amplitude": )" + a + R"(, "omega": )" + w + R"(, "ramp_s": 25},
-    "bodies": [
-      {"name": "float", "mesh": )" + std::string(kFloat) + R"(, "mass": )" + std::to_string(kFloatMass) +
-         R"(, "cg": [0, 0, -0.3], "gyration": [2.5, 2.5, 3], "dofs": ["heave"]},
-      {"name": "spar", "mesh": )" + kSpar + R"(, "mass": )" + std::to_string(kSparMass) +
-         R"(, "cg": [0, 0, -5.5], "gyration": [2.5, 2.5, 0.7], "dofs": ["heave"]}],
-    "joints": [{"name": "pto", "type": "slider", "bodies": ["float", "spar"], "anchor": [0, 0, 0], "axis": [0, 0, 1],
-                "pto": {"stiffness": )" + std::to_string(kPtoStiffness) + R"(, "damping": )" + std::to_string(kPtoDamping) + R"(}}],
-    "dt": )" + std::to_string(dt) + "}";
-}
-
-// The scene's hulls where they float (world coordinates, CGs as reference points, the mass and
-// inertia Bullet integrates): the input of the joint panel solve.
-std::vector<bem::MultiBodyHull> hullsOf(Simulation& sim) {
-  std::vector<bem::MultiBodyHull> hulls;
-  for (const auto& b : sim.hydro().bodies()) {
-    bem::MultiBodyHull h;
-    h.name = b->name();
-    h.hull = b->hull();
-    const BodyState s = b->state();
-    for (auto& v : h.hull.vertices) v = s.pose.toWorld(v);
-    h.reference_point = s.pose.position;
-    h.mass.topLeftCorner<3, 3>() = b->mass() * Mat3::Identity();
-    const btVector3 inv = b->rigidBody()->getInvInertiaDiagLocal();
-    h.mass.bottomRightCorner<3, 3>() = Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal();
-    hulls.push_back(h);
-  }
-  return hulls;
-}
+using test::hullsOf;
+using test::kPtoDamping;
+using test::kPtoStiffness;
 
 TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) {
   const double omega = 1.4, amplitude = 0.1, T = 2 * kPi / omega;
   const int per_period = 80;
-  Simulation sim(parseScene(scene(omega, amplitude, T / per_period), "rm3-like"));
+  Simulation sim(parseScene(test::pointAbsorberScene(omega, amplitude, T / per_period), "rm3-like"));
   auto& bodies = sim.hydro().bodies();
   const std::vector<bem::MultiBodyHull> hulls = hullsOf(sim);
   bem::BemOptions o;
@@ -158,7 +121,7 @@ TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) 
 // axisymmetric system can exceed: P <= J / k = rho g^3 / (4 w^3) in deep water (Budal & Falnes
 // 1975; Evans 1976: a heaving axisymmetric absorber's capture width is at most lambda / 2 pi).
 TEST(CoupledRadiation, PowerCurveStaysBelowTheHeaveAbsorptionLimit) {
-  Simulation sim(parseScene(scene(1.0, 0.1, 0.05), "rm3-like"));
+  Simulation sim(parseScene(test::pointAbsorberScene(1.0, 0.1, 0.05), "rm3-like"));
   bem::BemOptions o;
   for (double period = 3.0; period <= 12.01; period += 1.0) o.omega.insert(o.omega.begin(), 2 * kPi / period);
   o.heading = {0.0};

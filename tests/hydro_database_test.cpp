@@ -3,9 +3,12 @@
 
 #include "bhydro/error.h"
 #include "bhydro/hydro_database.h"
+#include "test_support.h"
 
 namespace bhydro {
 namespace {
+
+using test::errorOf;
 
 HydroDatabase small() {
   HydroDatabase db;
@@ -126,6 +129,51 @@ TEST(MultiBodyDatabaseTest, OneBodyOfSeveralMustBeNamed) {
   } catch (const Error& e) {
     EXPECT_NE(std::string(e.what()).find("expected 12 x 12"), std::string::npos) << e.what();
   }
+}
+
+// Each body's point moved: the diagonal blocks and each body's forces as the one-body move of
+// that body alone; the interaction blocks keep A_ab = A_ba^T and the power of any rigid motion
+// of the two bodies, V_old^T B V_old = V_new^T B' V_new; moving back restores the file.
+TEST(MultiBodyDatabaseTest, MovingEveryReferencePointMatchesTheOneBodyMoveAndKeepsTheSymmetry) {
+  MultiBodyDatabase db = twoBodies();
+  for (auto& d : db.damping) {
+    const Eigen::MatrixXd r = Eigen::MatrixXd::Random(12, 12);
+    d = r * r.transpose();
+  }
+  const MultiBodyDatabase original = db;
+  const std::vector<Vec3> to = {Vec3(1.0, 0.5, 0.3), Vec3(-2.0, 0.1, -3.0)};
+  moveReferencePoints(db, to);
+  for (std::size_t b = 0; b < 2; ++b) {
+    HydroDatabase one = original.body(b);
+    moveReferencePoint(one, to[b]);
+    const HydroDatabase moved = db.body(b);
+    EXPECT_LT((moved.added_mass[1] - one.added_mass[1]).norm(), 1e-12 * one.added_mass[1].norm());
+    EXPECT_LT((moved.excitation[1][0] - one.excitation[1][0]).norm(), 1e-12 * one.excitation[1][0].norm());
+    EXPECT_EQ(moved.reference_point, to[b]);
+  }
+  EXPECT_LT((db.added_mass[0] - db.added_mass[0].transpose()).norm(), 1e-12 * db.added_mass[0].norm());
+  Eigen::VectorXd v_new = Eigen::VectorXd::Random(12), v_old = v_new;
+  for (int b = 0; b < 2; ++b) {
+    const Vec3 r = original.bodies[b].reference_point - to[b];
+    v_old.segment<3>(6 * b) += Vec3(v_new.segment<3>(6 * b + 3)).cross(r);
+  }
+  const double p_old = v_old.dot(original.damping[1] * v_old), p_new = v_new.dot(db.damping[1] * v_new);
+  EXPECT_NEAR(p_old, p_new, 1e-9 * std::abs(p_old));
+  moveReferencePoints(db, {original.bodies[0].reference_point, original.bodies[1].reference_point});
+  EXPECT_LT((db.damping[1] - original.damping[1]).norm(), 1e-9);
+  EXPECT_LT((db.excitation[0][1] - original.excitation[0][1]).norm(), 1e-12);
+}
+
+TEST(MultiBodyDatabaseTest, SelectingBodiesKeepsTheirBlocksInTheGivenOrder) {
+  const MultiBodyDatabase db = twoBodies();
+  const MultiBodyDatabase swapped = selectBodies(db, {1, 0});
+  EXPECT_NO_THROW(swapped.validate());
+  EXPECT_EQ(swapped.bodies[0].name, "spar");
+  EXPECT_EQ(Mat6(swapped.added_mass[1].block<6, 6>(0, 6)), Mat6(db.added_mass[1].block<6, 6>(6, 0)));
+  EXPECT_EQ(CVec6(swapped.excitation[1][0].segment<6>(6)), CVec6(db.excitation[1][0].segment<6>(0)));
+  EXPECT_EQ(selectBodies(db, {1}).dofCount(), 6u);
+  EXPECT_NE(std::string(errorOf([&] { selectBodies(db, {0, 0}); })).find("requested twice"), std::string::npos);
+  EXPECT_NE(std::string(errorOf([&] { selectBodies(db, {2}); })).find("body 3 requested"), std::string::npos);
 }
 
 }  // namespace

@@ -63,6 +63,15 @@ HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec
 // The 6 x 6 block (a, b) of each frequency's damping (for the kernels K_ab across bodies).
 std::vector<Mat6> dampingBlocks(const MultiBodyBemResult& r, std::size_t a, std::size_t b);
 
+// The joint solution as a multi-body database (what `bhydro bem` writes for several bodies:
+// every format that holds several bodies), and back. Reference points and phases are the
+// solution's (world). fromDatabase places a file's coordinates in the world with their origin
+// at `file_origin` (m, world, axes parallel): reference points shifted by it and the phases
+// re-referred from the file's origin to the world's, X = X_file exp(i k (x_o cos b + y_o sin b)).
+// A file without A(inf) gets each block's Ogilvie estimate from its table (estimateAddedMassInf).
+MultiBodyDatabase toDatabase(const MultiBodyBemResult& r, const std::string& source);
+MultiBodyBemResult fromDatabase(const MultiBodyDatabase& db, const Vec3& file_origin = Vec3::Zero());
+
 // A linear PTO between DOF `dof` of bodies a and b (the relative motion xi_a - xi_b), as the
 // 6B x 6B matrix it adds: value on (a, a) and (b, b), -value on (a, b) and (b, a).
 Eigen::MatrixXd relativeDofMatrix(std::size_t bodies, std::size_t a, std::size_t b, int dof, double value);

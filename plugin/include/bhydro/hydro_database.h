@@ -137,4 +137,17 @@ struct MultiBodyDatabase {
 // (never silently the first or the last).
 HydroDatabase selectBody(const MultiBodyDatabase& db, int body_one_based = 0);
 
+// The bodies `bodies` (0-based indices into db.bodies, distinct) of a multi-body database, in
+// that order, with their interaction blocks: a system of fewer bodies. Throws bhydro::Error
+// naming the file for an index out of range or given twice.
+MultiBodyDatabase selectBodies(const MultiBodyDatabase& db, const std::vector<std::size_t>& bodies);
+
+// Moves every body's reference point to new_points[b] (same coordinates as reference_point):
+// the rigid-body transform of the 6 x 6 blocks, A'_ab = T_a^T A_ab T_b with
+// T = [I, -[r]x; 0, I], r = old - new (the one-body moveReferencePoint on each pair), the
+// moments of the force vectors, and the RAOs' translations; the interaction blocks keep
+// A_ab = A_ba^T, and each body's mass matrix; the hydrostatic stiffness is left as it is (as the
+// one-body moveReferencePoint does).
+void moveReferencePoints(MultiBodyDatabase& db, const std::vector<Vec3>& new_points);
+
 }  // namespace bhydro

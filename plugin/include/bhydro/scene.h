@@ -106,6 +106,11 @@ struct BodySceneDef {
   // the file's only body; and what the file cannot say (density, length_scale, depth, reference_point).
   int database_body = 0;
   DatabaseOverrides database_overrides;
+  // Bodies of one scene naming the same multi-body file with different `body` indices are
+  // solved together (HydroWorld::setCoupledAddedMass, the radiation memory across bodies,
+  // diffraction from the joint solve: docs/scene-format.md). `coupled: false` (the database
+  // object's key) keeps this body's own blocks only, the interaction dropped.
+  bool database_coupled = true;
   // For scenes built in C++ with a database file: the panel velocities of the same panel solution
   // (bem::solveHydroDatabase(hull, options, &table) with the reference point at the CG, mesh
   // axes), which "quadratic_velocity": "total" needs and a database file does not hold. With

@@ -450,12 +450,13 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
   if (f.has("database")) {
     const Field d = f["database"];
     if (d.value().is_object()) {
-      // {file, body (1-based), density, length_scale, depth, reference_point}: what the file cannot say.
-      d.allowOnly({"file", "body", "density", "length_scale", "depth", "reference_point"});
+      // {file, body (1-based), coupled, density, length_scale, depth, reference_point}: what the file cannot say.
+      d.allowOnly({"file", "body", "density", "length_scale", "depth", "reference_point", "coupled"});
       if (!d.has("file")) d.fail("needs a \"file\" key");
       b.database = d["file"].string();
       if (b.database.empty() || b.database == "auto") d["file"].fail("must be a database file path");
       if (d.has("body")) b.database_body = d["body"].integer(1, 10000);
+      if (d.has("coupled")) b.database_coupled = d["coupled"].boolean();
       if (d.has("density")) b.database_overrides.density = d["density"].positive();
       if (d.has("length_scale")) b.database_overrides.length_scale = d["length_scale"].positive();
       if (d.has("depth")) {

@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <set>
 #include <sstream>
 
+#include "bhydro/bem_multibody.h"
 #include "bhydro/bem_panel_velocities.h"
+#include "bhydro/coupled_radiation.h"
 #include "bhydro/bem_solver.h"
 #include "bhydro/damping_models.h"
 #include "bhydro/database_cache.h"
@@ -329,9 +332,81 @@ double radiationVelocityFrequency(const WaveField& waves, const PanelVelocityTab
   return w;
 }
 
+// Bodies of the scene that name the same multi-body file with their own `body` indices and
+// have radiation: file -> the scene's body indices (docs/scene-format.md, "The database
+// object"). Only radiation needs the joint treatment: each body's excitation in such a file is
+// already that of the joint solve, so diffraction stays per body.
+std::map<std::string, std::vector<std::size_t>> coupledGroups(const SceneDef& scene) {
+  std::map<std::string, std::vector<std::size_t>> groups;
+  for (std::size_t i = 0; i < scene.bodies.size(); ++i) {
+    const BodySceneDef& b = scene.bodies[i];
+    if (b.database.empty() || b.database == "auto" || b.database_body < 1 || !b.database_coupled ||
+        b.forces.radiation == "none")
+      continue;
+    groups[b.database].push_back(i);
+  }
+  for (auto it = groups.begin(); it != groups.end();) it = it->second.size() < 2 ? groups.erase(it) : std::next(it);
+  return groups;
+}
+
+// The radiation of a group of bodies from one multi-body file, solved together: the 6N x 6N
+// A(inf) with the bodies' accelerations and the memory of every body's motion on every body
+// (addCoupledHydrodynamics, docs/theory-radiation.md, "Several bodies"), all blocks moved to the
+// bodies' CGs. The file's coordinates are each body's mesh coordinates, so the bodies must keep
+// the file's relative placement: one position for all, mesh axes parallel to the world's.
+void addCoupledGroup(HydroWorld& world, const SceneDef& scene, const std::string& file,
+                     const std::vector<std::size_t>& members) {
+  const BodySceneDef& first = scene.bodies[members.front()];
+  std::string names;
+  for (std::size_t m : members) names += (names.empty() ? "'" : ", '") + scene.bodies[m].name + "'";
+  const std::string where = "scene '" + scene.source + "': bodies " + names + " (coupled through '" + file + "')";
+  std::vector<std::size_t> file_bodies;
+  std::vector<Vec3> cgs;
+  std::vector<FloatingBody*> bodies;
+  for (std::size_t m : members) {
+    const BodySceneDef& b = scene.bodies[m];
+    const std::string body = "body '" + b.name + "'";
+    for (std::size_t k = 0; k < file_bodies.size(); ++k)
+      if (file_bodies[k] == std::size_t(b.database_body - 1))
+        throw Error(where + ": '" + scene.bodies[members[k]].name + "' and '" + b.name + "' are both body " +
+                    std::to_string(b.database_body) + " of the file");
+    if (b.forces.radiation != first.forces.radiation)
+      throw Error(where + ": " + body + " has forces.radiation \"" + b.forces.radiation + "\", '" + first.name +
+                  "' \"" + first.forces.radiation + "\": bodies solved together share one radiation model");
+    if (!b.orientation_deg.isZero())
+      throw Error(where + ": " + body + " has an orientation: the file's coordinates are the bodies' mesh coordinates, "
+                  "so bodies coupled through it keep mesh axes parallel to the world's (orientation [0, 0, 0])");
+    if ((b.position - first.position).norm() > 1e-9)
+      throw Error(where + ": " + body + " has position (" + std::to_string(b.position.x()) + ", " +
+                  std::to_string(b.position.y()) + ", " + std::to_string(b.position.z()) + ") and '" + first.name +
+                  "' another: the file places the bodies relative to each other, so they share one position");
+    const DatabaseOverrides &o = b.database_overrides, &f = first.database_overrides;
+    auto same = [](double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
+    if (!same(o.density, f.density) || !same(o.length_scale, f.length_scale) || !same(o.depth, f.depth) ||
+        o.has_reference_point != f.has_reference_point || o.reference_point != f.reference_point)
+      throw Error(where + ": " + body + " reads the file with other database keys (density, length_scale, depth, "
+                  "reference_point) than '" + first.name + "'");
+    file_bodies.push_back(std::size_t(b.database_body - 1));
+    cgs.push_back(b.cg);
+    bodies.push_back(world.bodies().at(m).get());
+  }
+  try {
+    MultiBodyDatabase group = selectBodies(loadMultiBodyDatabase(file, first.database_overrides), file_bodies);
+    moveReferencePoints(group, cgs);
+    CoupledHydrodynamicsOptions options;
+    options.radiation = first.forces.radiation;
+    options.diffraction = false;  // per body (addDatabaseModels): the file's excitation is the joint one
+    addCoupledHydrodynamics(world, bodies, bem::fromDatabase(group, first.position), options);
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+}
+
 // Returns the database (moved to the CG), which the Ikeda roll damping may read.
+// `coupled`: the body's radiation (A(inf) and memory) comes from its group's joint solution
+// (addCoupledGroup), not from its own blocks.
 HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const TriangleMesh& mesh, const Mat3& inertia,
-                                const SceneDef& scene, const std::string& where, const WaveField& waves) {
+                                const SceneDef& scene, const std::string& where, const WaveField& waves, bool coupled) {
   HydroDatabase db;
   const bool total_velocity = b.forces.quadratic_velocity == "total";
   std::shared_ptr<const PanelVelocityTable> velocities = b.panel_velocities;
@@ -360,7 +435,7 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
     std::fprintf(stderr, "bhydro: warning: %s: the database's water depth %g m differs from the scene's %g m\n",
                  where.c_str(), db.depth, scene.water.depth);
   moveReferencePoint(db, b.cg);
-  if (b.forces.radiation != "none") {
+  if (b.forces.radiation != "none" && !coupled) {
     if (db.omega.size() < 3) throw Error(where + ": radiation needs a database with at least 3 frequencies");
     const RetardationKernel kernel = computeRetardationKernel(db);
     // The database's A(inf) (the panel solver's direct w -> inf limit); Ogilvie's estimate from
@@ -550,6 +625,9 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
   world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(toBullet(scene_.gravity));
   hydro_ = std::make_unique<HydroWorld>(world_.get(), makeWaveField(scene_));
+  const std::map<std::string, std::vector<std::size_t>> coupled_groups = coupledGroups(scene_);
+  std::set<std::size_t> coupled_bodies;
+  for (const auto& group : coupled_groups) coupled_bodies.insert(group.second.begin(), group.second.end());
 
   for (const auto& b : scene_.bodies) {
     const std::string where = "scene '" + scene_.source + "': body '" + b.name + "'";
@@ -612,7 +690,10 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
       fb.rigidBody()->setAngularFactor(btVector3(d[3], d[4], d[5]));
     }
     std::optional<HydroDatabase> db;
-    if (!b.database.empty()) db = addDatabaseModels(fb, b, mesh, def.inertia, scene_, where, hydro_->waves());
+    if (!b.database.empty()) {
+      const std::size_t index = static_cast<std::size_t>(&b - scene_.bodies.data());
+      db = addDatabaseModels(fb, b, mesh, def.inertia, scene_, where, hydro_->waves(), coupled_bodies.count(index) > 0);
+    }
     if (b.forces.roll_ikeda) {
       roll_damping_reports_.push_back(ikedaRollDamping(fb, b, mesh, def.inertia, db ? &*db : nullptr, scene_, where));
       const IkedaRollDamping& e = roll_damping_reports_.back().estimate;
@@ -646,6 +727,8 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
       }
     }
   }
+
+  for (const auto& [file, members] : coupled_groups) addCoupledGroup(*hydro_, scene_, file, members);
 
   for (std::size_t i = 0; i < scene_.joints.size(); ++i)
     addJoint(*hydro_, scene_.joints[i], "scene '" + scene_.source + "': joints[" + std::to_string(i) + "]");

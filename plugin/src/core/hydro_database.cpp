@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <sstream>
+#include <type_traits>
 
 #include "bhydro/error.h"
 
@@ -311,6 +312,120 @@ HydroDatabase selectBody(const MultiBodyDatabase& db, int body_one_based) {
     throw Error("hydrodynamic database '" + db.source + "': body " + std::to_string(body_one_based) +
                 " requested, the file has " + std::to_string(db.bodyCount()) + " (1-based)");
   return db.body(static_cast<std::size_t>(body_one_based - 1));
+}
+
+}  // namespace bhydro
+
+namespace bhydro {
+namespace {
+
+// The rigid-body transform of a 6-vector of velocities from a point to one `r = old - new`
+// away, T = [I, -[r]x; 0, I] (one-body moveReferencePoint above).
+Mat3 crossMatrix(const Vec3& r) {
+  Mat3 rx;
+  rx << 0, -r.z(), r.y(), r.z(), 0, -r.x(), -r.y(), r.x(), 0;
+  return rx;
+}
+
+}  // namespace
+
+MultiBodyDatabase selectBodies(const MultiBodyDatabase& db, const std::vector<std::size_t>& bodies) {
+  std::vector<bool> seen(db.bodyCount(), false);
+  for (std::size_t b : bodies) {
+    if (b >= db.bodyCount())
+      failMulti(db, "body " + std::to_string(b + 1) + " requested, the file has " + std::to_string(db.bodyCount()));
+    if (seen[b]) failMulti(db, "body " + std::to_string(b + 1) + " ('" + db.bodies[b].name + "') requested twice");
+    seen[b] = true;
+  }
+  const auto n = static_cast<Eigen::Index>(6 * bodies.size());
+  auto sub = [&](const Eigen::MatrixXd& m) {
+    Eigen::MatrixXd out(n, n);
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      for (std::size_t j = 0; j < bodies.size(); ++j)
+        out.block<6, 6>(Eigen::Index(6 * i), Eigen::Index(6 * j)) =
+            m.block<6, 6>(Eigen::Index(6 * bodies[i]), Eigen::Index(6 * bodies[j]));
+    return out;
+  };
+  auto subTable = [&](const auto& table) {
+    std::decay_t<decltype(table)> out(table.size());
+    for (std::size_t h = 0; h < table.size(); ++h)
+      for (const auto& v : table[h]) {
+        typename std::decay_t<decltype(v)> s(n);
+        for (std::size_t i = 0; i < bodies.size(); ++i)
+          s.template segment<6>(Eigen::Index(6 * i)) = v.template segment<6>(Eigen::Index(6 * bodies[i]));
+        out[h].push_back(s);
+      }
+    return out;
+  };
+  MultiBodyDatabase out;
+  out.source = db.source;
+  out.density = db.density;
+  out.gravity = db.gravity;
+  out.depth = db.depth;
+  for (std::size_t b : bodies) out.bodies.push_back(db.bodies[b]);
+  out.omega = db.omega;
+  out.heading = db.heading;
+  for (const auto& a : db.added_mass) out.added_mass.push_back(sub(a));
+  for (const auto& d : db.damping) out.damping.push_back(sub(d));
+  out.has_added_mass_inf = db.has_added_mass_inf;
+  if (db.has_added_mass_inf) out.added_mass_inf = sub(db.added_mass_inf);
+  out.has_added_mass_zero = db.has_added_mass_zero;
+  if (db.has_added_mass_zero) out.added_mass_zero = sub(db.added_mass_zero);
+  out.excitation = subTable(db.excitation);
+  out.froude_krylov = subTable(db.froude_krylov);
+  out.diffraction = subTable(db.diffraction);
+  out.rao = subTable(db.rao);
+  out.drift_near_field = subTable(db.drift_near_field);
+  out.drift_far_field = subTable(db.drift_far_field);
+  out.warnings = db.warnings;
+  return out;
+}
+
+void moveReferencePoints(MultiBodyDatabase& db, const std::vector<Vec3>& new_points) {
+  if (new_points.size() != db.bodyCount())
+    failMulti(db, std::to_string(new_points.size()) + " reference points given for " + std::to_string(db.bodyCount()) +
+                      " bodies");
+  const auto n = static_cast<Eigen::Index>(db.dofCount());
+  Eigen::MatrixXd T = Eigen::MatrixXd::Identity(n, n);
+  std::vector<Mat3> rx(db.bodyCount());
+  for (std::size_t b = 0; b < db.bodyCount(); ++b) {
+    rx[b] = crossMatrix(db.bodies[b].reference_point - new_points[b]);
+    T.block<3, 3>(Eigen::Index(6 * b), Eigen::Index(6 * b + 3)) = -rx[b];
+  }
+  auto matrix = [&](Eigen::MatrixXd& a) { a = T.transpose() * a * T; };
+  for (auto& a : db.added_mass) matrix(a);
+  for (auto& d : db.damping) matrix(d);
+  if (db.has_added_mass_inf) matrix(db.added_mass_inf);
+  if (db.has_added_mass_zero) matrix(db.added_mass_zero);
+  auto forces = [&](auto& table) {
+    for (auto& row : table)
+      for (auto& f : row)
+        for (std::size_t b = 0; b < db.bodyCount(); ++b) {
+          const auto at = Eigen::Index(6 * b);
+          const auto F = f.template segment<3>(at).eval();
+          f.template segment<3>(at + 3) += rx[b].cast<typename std::decay_t<decltype(f)>::Scalar>() * F;
+        }
+  };
+  forces(db.excitation);
+  forces(db.froude_krylov);
+  forces(db.diffraction);
+  forces(db.drift_near_field);
+  forces(db.drift_far_field);
+  for (auto& row : db.rao)
+    for (auto& x : row)
+      for (std::size_t b = 0; b < db.bodyCount(); ++b) {
+        const auto at = Eigen::Index(6 * b);
+        const Eigen::Matrix<Complex, 3, 1> theta = x.segment<3>(at + 3);
+        x.segment<3>(at) += rx[b].cast<Complex>() * theta;
+      }
+  for (std::size_t b = 0; b < db.bodyCount(); ++b) {
+    MultiBodyDatabase::Body& body = db.bodies[b];
+    if (!body.mass_matrix.isZero()) {
+      const Mat6 Tb = T.block<6, 6>(Eigen::Index(6 * b), Eigen::Index(6 * b));
+      body.mass_matrix = Tb.transpose() * body.mass_matrix * Tb;
+    }
+    body.reference_point = new_points[b];
+  }
 }
 
 }  // namespace bhydro

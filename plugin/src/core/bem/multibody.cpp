@@ -169,16 +169,19 @@ HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec
   if (r.has_added_mass_zero) db.added_mass_zero = r.block(r.added_mass_zero, b, b);
   const Eigen::Index at = Eigen::Index(6 * b);
   const std::size_t nh = r.heading.size(), nw = r.omega.size();
-  db.excitation.assign(nh, std::vector<CVec6>(nw));
-  db.froude_krylov = db.diffraction = db.excitation;
+  // A table a file did not hold (e.g. Froude-Krylov and diffraction apart) stays empty.
+  auto table = [&](const std::vector<std::vector<Eigen::VectorXcd>>& in) { return in.empty() ? 0 : nh; };
+  db.excitation.assign(table(r.excitation), std::vector<CVec6>(nw));
+  db.froude_krylov.assign(table(r.froude_krylov), std::vector<CVec6>(nw));
+  db.diffraction.assign(table(r.diffraction), std::vector<CVec6>(nw));
   for (std::size_t w = 0; w < nw; ++w) {
     const double k = std::isfinite(r.depth) ? solveDispersion(r.omega[w], r.depth, r.gravity)
                                             : r.omega[w] * r.omega[w] / r.gravity;
     for (std::size_t h = 0; h < nh; ++h) {
       const Complex shift = std::polar(1.0, -k * (origin.x() * std::cos(r.heading[h]) + origin.y() * std::sin(r.heading[h])));
-      db.excitation[h][w] = shift * r.excitation[h][w].segment<6>(at);
-      db.froude_krylov[h][w] = shift * r.froude_krylov[h][w].segment<6>(at);
-      db.diffraction[h][w] = shift * r.diffraction[h][w].segment<6>(at);
+      if (!db.excitation.empty()) db.excitation[h][w] = shift * r.excitation[h][w].segment<6>(at);
+      if (!db.froude_krylov.empty()) db.froude_krylov[h][w] = shift * r.froude_krylov[h][w].segment<6>(at);
+      if (!db.diffraction.empty()) db.diffraction[h][w] = shift * r.diffraction[h][w].segment<6>(at);
     }
   }
   db.hydrostatic_stiffness = r.block(r.hydrostatic_stiffness, b, b);

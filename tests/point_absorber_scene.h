@@ -1,0 +1,60 @@
+// The RM3-like two-body heaving point absorber of docs/wec-point-absorber.md, coarse: a ring
+// float sliding on a spar with a linear PTO between them (tests/coupled_radiation_test.cpp,
+// tests/simulation_coupled_database_test.cpp).
+#pragma once
+
+#include <btBulletDynamicsCommon.h>
+
+#include <string>
+#include <vector>
+
+#include "bhydro/bem_multibody.h"
+#include "bhydro/scene.h"
+
+namespace bhydro::test {
+
+// Float: ring of radii 2 m and 4 m, draft 1.5 m; spar: cylinder of radius 1 m, draft 8 m.
+// Coarse panels so the whole check runs in seconds.
+inline const char* kFloat = R"({"generator": "annulus", "inner_radius": 2, "outer_radius": 4, "draft": 1.5, "freeboard": 1,
+                         "circumferential": 16, "side_submerged": 2, "side_above": 1, "radial": 2})";
+inline const char* kSpar = R"({"generator": "cylinder", "radius": 1, "draft": 8, "freeboard": 2, "circumferential": 12,
+                        "side_submerged": 6, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
+inline const double kFloatMass = 1025.0 * kPi * (16.0 - 4.0) * 1.5;  // floats at its design draft
+inline const double kSparMass = 1025.0 * kPi * 8.0;
+inline const double kPtoDamping = 1.5e5, kPtoStiffness = 2.0e4;  // N s/m, N/m
+
+// `float_keys`, `spar_keys`: more keys of each body's object, e.g. R"("database": "f.json", )".
+inline std::string pointAbsorberScene(double omega, double amplitude, double dt, const std::string& float_keys = "",
+                                      const std::string& spar_keys = "") {
+  const std::string w = std::to_string(omega), a = std::to_string(amplitude);
+  return R"({"waves": {"type": "regular", "amplitude": )" + a + R"(, "omega": )" + w + R"(, "ramp_s": 25},
+    "bodies": [
+      {"name": "float", "mesh": )" + std::string(kFloat) + R"(, "mass": )" + std::to_string(kFloatMass) +
+         R"(, "cg": [0, 0, -0.3], "gyration": [2.5, 2.5, 3], )" + float_keys + R"("dofs": ["heave"]},
+      {"name": "spar", "mesh": )" + kSpar + R"(, "mass": )" + std::to_string(kSparMass) +
+         R"(, "cg": [0, 0, -5.5], "gyration": [2.5, 2.5, 0.7], )" + spar_keys + R"("dofs": ["heave"]}],
+    "joints": [{"name": "pto", "type": "slider", "bodies": ["float", "spar"], "anchor": [0, 0, 0], "axis": [0, 0, 1],
+                "pto": {"stiffness": )" + std::to_string(kPtoStiffness) + R"(, "damping": )" + std::to_string(kPtoDamping) + R"(}}],
+    "dt": )" + std::to_string(dt) + "}";
+}
+
+// The scene's hulls where they float (world coordinates, CGs as reference points, the mass and
+// inertia Bullet integrates): the input of the joint panel solve.
+inline std::vector<bem::MultiBodyHull> hullsOf(Simulation& sim) {
+  std::vector<bem::MultiBodyHull> hulls;
+  for (const auto& b : sim.hydro().bodies()) {
+    bem::MultiBodyHull h;
+    h.name = b->name();
+    h.hull = b->hull();
+    const BodyState s = b->state();
+    for (auto& v : h.hull.vertices) v = s.pose.toWorld(v);
+    h.reference_point = s.pose.position;
+    h.mass.topLeftCorner<3, 3>() = b->mass() * Mat3::Identity();
+    const btVector3 inv = b->rigidBody()->getInvInertiaDiagLocal();
+    h.mass.bottomRightCorner<3, 3>() = Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal();
+    hulls.push_back(h);
+  }
+  return hulls;
+}
+
+}  // namespace bhydro::test

@@ -1,0 +1,111 @@
+// Bodies of a scene naming one multi-body database file, solved together (plugin/src/bullet/
+// simulation.cpp, coupledGroups / addCoupledGroup): the RM3-like point absorber built from a
+// file equals the same system coupled through the C++ API, the coupling is there (dropping the
+// interaction blocks changes the motion), and a group the file cannot describe is refused.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "bhydro/bem_multibody.h"
+#include "bhydro/coupled_radiation.h"
+#include "bhydro/database_io.h"
+#include "bhydro/scene.h"
+#include "point_absorber_scene.h"
+#include "test_support.h"
+
+namespace bhydro {
+namespace {
+
+constexpr double kOmega = 1.4, kAmplitude = 0.1, kDt = 2 * kPi / kOmega / 80;
+
+// The joint panel solution of the absorber where it floats, and its file (bhydro bem's JSON).
+struct Solved {
+  bem::MultiBodyBemResult result;
+  std::string file;
+};
+
+const Solved& solved() {
+  static const Solved s = [] {
+    Simulation sim(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt), "rm3-like"));
+    bem::BemOptions o;
+    for (int i = 1; i <= 40; ++i) o.omega.push_back(0.1 * i);
+    o.heading = {0.0};
+    o.lid = true;
+    o.drift = false;
+    Solved out;
+    out.result = bem::solveMultiBody(test::hullsOf(sim), o);
+    out.file = test::scratchDir("simulation_coupled_database") + "/rm3.json";
+    saveMultiBodyDatabase(bem::toDatabase(out.result, "rm3-like"), out.file);
+    return out;
+  }();
+  return s;
+}
+
+std::string databaseKeys(int body, const std::string& extra = "") {
+  return R"("database": {"file": ")" + solved().file + R"(", "body": )" + std::to_string(body) + extra +
+         R"(}, "forces": {"radiation": "convolution", "diffraction": true}, )";
+}
+
+// Heave of float and spar after `steps` steps.
+std::pair<double, double> heaves(Simulation& sim, int steps) {
+  for (int i = 0; i < steps; ++i) sim.step();
+  return {sim.hydro().bodies()[0]->state().pose.position.z(), sim.hydro().bodies()[1]->state().pose.position.z()};
+}
+
+TEST(SimulationCoupledDatabase, BodiesNamingOneFileMoveAsTheSystemCoupledInCpp) {
+  Simulation api(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt), "rm3-like"));
+  addCoupledHydrodynamics(api.hydro(), {api.hydro().bodies()[0].get(), api.hydro().bodies()[1].get()},
+                          solved().result);
+  Simulation file(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt, databaseKeys(1), databaseKeys(2)),
+                             "rm3-like from a file"));
+  const double float_at_rest = api.hydro().bodies()[0]->state().pose.position.z();
+  const int steps = 400;  // 5 periods, into the ramp: both bodies move by centimetres
+  const auto a = heaves(api, steps), f = heaves(file, steps);
+  ASSERT_GT(std::abs(a.first - float_at_rest), 1e-3);
+  // The same equations summed in another order: round-off only.
+  EXPECT_NEAR(f.first, a.first, 1e-9);
+  EXPECT_NEAR(f.second, a.second, 1e-9);
+}
+
+TEST(SimulationCoupledDatabase, DroppingTheInteractionBlocksChangesTheMotion) {
+  Simulation coupled(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt, databaseKeys(1), databaseKeys(2)),
+                                "coupled"));
+  Simulation apart(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt, databaseKeys(1, R"(, "coupled": false)"),
+                                                       databaseKeys(2, R"(, "coupled": false)")),
+                              "uncoupled"));
+  // Reference: each body at rest, so the change is measured against the motion itself.
+  Simulation rest(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt), "rest"));
+  const auto z0 = std::make_pair(rest.hydro().bodies()[0]->state().pose.position.z(),
+                                 rest.hydro().bodies()[1]->state().pose.position.z());
+  const int steps = 800;
+  const auto c = heaves(coupled, steps), u = heaves(apart, steps);
+  const double motion = std::abs(c.second - z0.second);
+  ASSERT_GT(motion, 1e-3);
+  // The spar's A33(inf) interaction with the float is a fifth of its own (the float's ring
+  // surrounds it), so its motion changes by a few percent at least.
+  EXPECT_GT(std::abs(c.second - u.second), 0.01 * motion) << "coupled " << c.second << ", uncoupled " << u.second;
+}
+
+TEST(SimulationCoupledDatabase, GroupsTheFileCannotDescribeAreRefused) {
+  auto error = [](const std::string& float_keys, const std::string& spar_keys) {
+    return test::errorOf([&] {
+      Simulation sim(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt, float_keys, spar_keys), "bad"));
+    });
+  };
+  std::string e = error(databaseKeys(1), databaseKeys(1));
+  EXPECT_TRUE(test::contains(e, "'float' and 'spar' are both body 1")) << e;
+  e = error(databaseKeys(1), R"("database": {"file": ")" + solved().file +
+                                 R"(", "body": 2}, "forces": {"radiation": "state_space"}, )");
+  EXPECT_TRUE(test::contains(e, "share one radiation model")) << e;
+  e = error(databaseKeys(1), databaseKeys(2) + R"("position": [5, 0, 0], )");
+  EXPECT_TRUE(test::contains(e, "share one position")) << e;
+  EXPECT_TRUE(test::contains(e, "coupled through")) << e;
+  e = test::errorOf([&] {
+    parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt, databaseKeys(1, R"(, "coupled": 1)"), ""), "bad");
+  });
+  EXPECT_TRUE(test::contains(e, "coupled")) << e;
+  EXPECT_TRUE(test::contains(e, "true or false")) << e;
+}
+
+}  // namespace
+}  // namespace bhydro
