@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 #include "bhydro/bem_multibody.h"
 #include "bhydro/coupled_radiation.h"
@@ -81,6 +82,8 @@ TEST(SimulationCoupledDatabase, DroppingTheInteractionBlocksChangesTheMotion) {
   const auto c = heaves(coupled, steps), u = heaves(apart, steps);
   const double motion = std::abs(c.second - z0.second);
   ASSERT_GT(motion, 1e-3);
+  std::cout << "spar heave from rest: coupled " << c.second - z0.second << " m, uncoupled " << u.second - z0.second
+            << " m\n";
   // The spar's A33(inf) interaction with the float is a fifth of its own (the float's ring
   // surrounds it), so its motion changes by a few percent at least.
   EXPECT_GT(std::abs(c.second - u.second), 0.01 * motion) << "coupled " << c.second << ", uncoupled " << u.second;
