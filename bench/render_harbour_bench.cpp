@@ -21,7 +21,8 @@ struct Harbour {
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::CameraRig> rig;
-  explicit Harbour(int w, int h, int samples) {
+  explicit Harbour(int w, int h, int samples, render::RenderQuality quality = render::RenderQuality::kHigh,
+                   bool shadows = true, bool splashes = true, bool foam = true) {
     const SceneDef scene = demos::loadDemoScene(*demos::findDemo("harbour"));
     sim = std::make_unique<Simulation>(scene);
     for (int i = 0; i < 300; ++i) sim->step();  // waves ramped up, boat under way
@@ -29,6 +30,10 @@ struct Harbour {
     s.width = w;
     s.height = h;
     s.samples = samples;
+    s.quality = quality;
+    s.shadows = shadows;
+    s.splashes = splashes;
+    s.foam = foam;
     s.sun_elevation_deg = scene.render.sun_elevation_deg;
     s.sun_azimuth_deg = scene.render.sun_azimuth_deg;
     renderer = std::make_unique<render::SceneRenderer>(*sim, s);
@@ -53,8 +58,8 @@ void BM_HarbourDrawOnly(benchmark::State& state) {
 BENCHMARK(BM_HarbourDrawOnly)->Args({1280, 720, 4})->Args({1280, 720, 0})->Args({640, 360, 4})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
-void BM_HarbourFrameLoop(benchmark::State& state) {
-  Harbour h(1280, 720, int(state.range(0)));
+// The frame loop: the physics steps of one frame at 30 fps, the camera, the drawing, the overlay.
+void runFrameLoop(benchmark::State& state, Harbour& h) {
   const double frame_dt = 1.0 / 30.0;
   const int steps = int(std::lround(frame_dt / h.sim->scene().dt));
   const double c0 = processCpuSeconds();
@@ -67,7 +72,30 @@ void BM_HarbourFrameLoop(benchmark::State& state) {
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cpu_ms_per_frame"] = 1000.0 * (processCpuSeconds() - c0) / double(state.iterations());
 }
+
+void BM_HarbourFrameLoop(benchmark::State& state) {
+  Harbour h(1280, 720, int(state.range(0)));
+  runFrameLoop(state, h);
+}
 BENCHMARK(BM_HarbourFrameLoop)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The cost of each effect of the look (issue 14): the frame loop at 1280 x 720 with
+// (quality 0 low / 1 medium / 2 high, shadows, splashes, crest foam, samples), all in one run so
+// that the ratios between them hold under whatever load the machine has.
+void BM_HarbourLook(benchmark::State& state) {
+  Harbour h(1280, 720, int(state.range(4)), render::RenderQuality(state.range(0)), state.range(1) != 0,
+            state.range(2) != 0, state.range(3) != 0);
+  runFrameLoop(state, h);
+}
+BENCHMARK(BM_HarbourLook)
+    ->Args({0, 0, 0, 0, 0})   // low, no multisampling (the --quality low default)
+    ->Args({0, 0, 0, 0, 4})   // low, 4x
+    ->Args({1, 1, 1, 1, 4})   // medium
+    ->Args({2, 0, 1, 1, 4})   // high without shadows
+    ->Args({2, 1, 0, 1, 4})   // high without splashes
+    ->Args({2, 1, 1, 0, 4})   // high without crest foam
+    ->Args({2, 1, 1, 1, 4})   // high: everything (the default)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DebrisPhysics(benchmark::State& state) {
   const SceneDef scene = demos::loadDemoScene(*demos::findDemo("debris"));

@@ -1,5 +1,6 @@
 // bhydro render (SCENE.json | --demo NAME) --out FILE.(mp4|gif|png) [--width W --height H --fps F
-// --duration S --start S --camera fixed|orbit|follow --pressure --samples N --quiet]
+// --duration S --start S --camera fixed|orbit|follow --pressure --samples N --quality low|medium|high
+// --quiet]
 // Films a scene off-screen (docs/rendering.md). Physics steps at the scene's dt; frames sample
 // it every 1/fps of simulated time. A .png is one still of the state at the end.
 #if defined(BHYDRO_HAVE_RENDER)
@@ -68,7 +69,12 @@ const bool registered = registerCommand(
        app.add_option("--start", o->clip.start, "Simulated seconds to run before the first frame");
        app.add_option("--camera", o->clip.camera_mode, "Camera rig: fixed, orbit or follow (default: the scene's)")
            ->check(CLI::IsMember({"fixed", "orbit", "follow"}));
-       app.add_option("--samples", o->clip.samples, "Multisampling samples (0 = off)")->check(CLI::Range(0, 16));
+       app.add_option("--samples", o->clip.samples, "Multisampling samples (0 = off; default 4, 0 at --quality low)")
+           ->check(CLI::Range(0, 16));
+       app.add_option("--quality", o->clip.quality,
+                      "Look: low (waves, sky, glitter, hull foam), medium (+ detail waves, crest foam, splashes, "
+                      "shadows), high (+ finer shadows, sea bed seen through the water; the default)")
+           ->check(CLI::IsMember({"low", "medium", "high"}));
        app.add_flag("--pressure", o->pressure, "Engineer's view: hull triangles by pressure, waterline");
        app.add_flag("--quiet", o->quiet, "No progress bar");
        return [o] { return run(*o); };

@@ -54,7 +54,8 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   RenderSettings settings;
   settings.width = o.width;
   settings.height = o.height;
-  settings.samples = o.samples;
+  settings.quality = parseRenderQuality(o.quality, "--quality");
+  settings.samples = o.samples >= 0 ? o.samples : settings.quality == RenderQuality::kLow ? 0 : 4;
   settings.pressure_view = look.pressure_view;
   settings.sun_elevation_deg = look.sun_elevation_deg;
   settings.sun_azimuth_deg = look.sun_azimuth_deg;

@@ -15,7 +15,9 @@ OceanSurface::OceanSurface(int columns, int rows, double horizon)
   y_.resize(count);
   eta_.resize(count);
   fade_.resize(count);
-  vertices_.resize(count * 6);
+  vertices_.resize(count * kFloatsPerVertex);
+  jacobian_.resize(count);
+  foam_.resize(count);
   for (int j = 0; j + 1 < rows; ++j)
     for (int i = 0; i + 1 < columns; ++i) {
       const unsigned a = j * columns + i, b = a + 1, c = a + columns, d = c + 1;
@@ -23,7 +25,8 @@ OceanSurface::OceanSurface(int columns, int rows, double horizon)
     }
 }
 
-void OceanSurface::update(const WaveField& waves, double t, const Vec3& eye, const Eigen::Matrix4d& inv) {
+void OceanSurface::update(const WaveField& waves, double t, const Vec3& eye, const Eigen::Matrix4d& inv,
+                          const FoamField* foam, bool crest_foam) {
   // Screen overshoot: 12% at the sides and bottom, so that a crest near the edge still covers it.
   const double margin = 0.12;
   const double h = std::max(eye.z(), 0.2);
@@ -47,6 +50,17 @@ void OceanSurface::update(const WaveField& waves, double t, const Vec3& eye, con
   }
   waves.elevations(x_.data(), y_.data(), x_.size(), t, eta_.data());
   for (std::size_t k = 0; k < eta_.size(); ++k) eta_[k] *= fade_[k];
+  if (foam) {
+    if (crest_foam) {
+      surfaceJacobians(waves, t, x_.data(), y_.data(), x_.size(), jacobian_.data());
+      // The far field's waves fade out (above), and so does their foam.
+      for (std::size_t k = 0; k < jacobian_.size(); ++k) jacobian_[k] = 1.0 + (jacobian_[k] - 1.0) * fade_[k];
+    }
+    foam->evaluate(x_.data(), y_.data(), eta_.data(), crest_foam ? jacobian_.data() : nullptr, x_.size(), t,
+                   foam_.data());
+  } else {
+    std::fill(foam_.begin(), foam_.end(), 0.0f);
+  }
   for (int j = 0; j < rows_; ++j)
     for (int i = 0; i < columns_; ++i) {
       const std::size_t k = std::size_t(j) * columns_ + i;
@@ -58,13 +72,14 @@ void OceanSurface::update(const WaveField& waves, double t, const Vec3& eye, con
       Vec3 n = ex.cross(ey);
       if (n.z() < 0) n = -n;
       n = n.norm() > 1e-12 ? Vec3(n.normalized()) : Vec3::UnitZ();
-      float* out = &vertices_[k * 6];
+      float* out = &vertices_[k * kFloatsPerVertex];
       out[0] = float(x_[k]);
       out[1] = float(y_[k]);
       out[2] = float(eta_[k]);
       out[3] = float(n.x());
       out[4] = float(n.y());
       out[5] = float(n.z());
+      out[6] = foam_[k];
     }
 }
 

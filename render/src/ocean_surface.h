@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "bhydro/waves.h"
+#include "bhydro_render/wave_foam.h"
 
 namespace bhydro::render {
 
@@ -23,12 +24,15 @@ class OceanSurface {
   OceanSurface(int columns, int rows, double horizon);
 
   // Re-samples the surface at time t for a camera at `eye` with inverse view-projection
-  // `inv_view_proj` (OpenGL clip space).
-  void update(const WaveField& waves, double t, const Vec3& eye, const Eigen::Matrix4d& inv_view_proj);
+  // `inv_view_proj` (OpenGL clip space). With `foam`, each vertex also gets its foam (hull and
+  // wake foam, and crest foam from the waves' Jacobian when `crest_foam`); without, 0.
+  void update(const WaveField& waves, double t, const Vec3& eye, const Eigen::Matrix4d& inv_view_proj,
+              const FoamField* foam = nullptr, bool crest_foam = true);
 
   int columns() const { return columns_; }
   int rows() const { return rows_; }
-  // x, y, z, nx, ny, nz per vertex (float, world axes).
+  // x, y, z, nx, ny, nz, foam per vertex (float, world axes; foam in [0, 1]).
+  static constexpr int kFloatsPerVertex = 7;
   const std::vector<float>& vertices() const { return vertices_; }
   const std::vector<unsigned>& indices() const { return indices_; }
   // Distance beyond which the displacement fades (m) and where it is gone.
@@ -38,7 +42,8 @@ class OceanSurface {
  private:
   int columns_, rows_;
   double horizon_;
-  std::vector<double> x_, y_, eta_, fade_;
+  std::vector<double> x_, y_, eta_, fade_, jacobian_;
+  std::vector<float> foam_;
   std::vector<float> vertices_;
   std::vector<unsigned> indices_;
 };

@@ -7,14 +7,26 @@
 #include "bhydro/froude_krylov_model.h"
 #include "gl_api.h"
 #include "flooding_overlay.h"
+#include "bhydro_render/splash_particles.h"
+#include "bhydro_render/wave_foam.h"
 #include "ocean_surface.h"
 #include "shaders.h"
+#include "shadow_map.h"
 
 namespace bhydro::render {
 namespace {
 
-// Scene colours are display values; the shaders light in linear space (gamma 2, shaders.cpp).
-Eigen::Vector3f linear(const std::array<float, 3>& c) { return Eigen::Vector3f(c[0] * c[0], c[1] * c[1], c[2] * c[2]); }
+// Scene colours are sRGB display values; the shaders light in linear space and the framebuffer
+// encodes back to sRGB (shaders.cpp). The sRGB transfer function (IEC 61966-2-1).
+float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
+Eigen::Vector3f linear(const std::array<float, 3>& c) {
+  return Eigen::Vector3f(srgbToLinear(c[0]), srgbToLinear(c[1]), srgbToLinear(c[2]));
+}
+// The shaders' tone curve (toDisplay in shaders.cpp), for the clear colour.
+float toneCurve(float c) {
+  const float x = 0.8f * c;
+  return std::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
+}
 
 // Size of a sea-surface grid cell on the screen: small enough for the wave shapes and the
 // per-vertex shading, large enough that llvmpipe's per-triangle cost stays low.
@@ -103,6 +115,13 @@ void appendRibbon(TriangleMesh& r, const Vec3& a, const Vec3& b, const Camera& c
 
 }  // namespace
 
+RenderQuality parseRenderQuality(const std::string& text, const std::string& what) {
+  if (text == "low") return RenderQuality::kLow;
+  if (text == "medium") return RenderQuality::kMedium;
+  if (text == "high") return RenderQuality::kHigh;
+  throw Error(what + " must be low, medium or high, not '" + text + "'");
+}
+
 void enablePressureRecording(Simulation& sim) {
   for (auto& body : sim.hydro().bodies())
     if (auto* fk = body->findForceModel<FroudeKrylovModel>()) {
@@ -124,7 +143,16 @@ Rgb pressureColor(double f) {
 struct SceneRenderer::Impl {
   const Simulation& sim;
   std::unique_ptr<RenderContext> context;
-  GLuint sky = 0, water = 0, solid = 0;
+  GLuint sky = 0, water = 0, solid = 0, spray = 0;
+  GLuint spray_vao = 0, spray_vbo = 0;
+  GLuint depth_fbo = 0, depth_texture = 0;  // the solids' depth, read by the water (kHigh)
+  std::unique_ptr<ShadowMap> shadow;
+  FoamField foam;
+  SplashEmitter splashes;
+  std::vector<BodyLook> looks;
+  std::vector<float> spray_data;
+  double last_time = -1.0;
+  bool detail = true, crest_foam = true, scene_depth = true, splash_on = true;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
   GLuint empty_vao = 0;
   GLuint ocean_vao = 0, ocean_vbo = 0, ocean_ibo = 0;
@@ -150,6 +178,14 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   m.sky = gl::buildProgram("sky", shaders::kSkyVertex, shaders::kSkyFragment);
   m.water = gl::buildProgram("water", shaders::kWaterVertex, shaders::kWaterFragment);
   m.solid = gl::buildProgram("solid", shaders::kSolidVertex, shaders::kSolidFragment);
+  m.spray = gl::buildProgram("spray", shaders::kSprayVertex, shaders::kSprayFragment);
+  const RenderQuality q = settings_.quality;
+  m.detail = q != RenderQuality::kLow;
+  m.crest_foam = settings_.foam && q != RenderQuality::kLow;
+  m.scene_depth = q == RenderQuality::kHigh;
+  if (settings_.shadows && q != RenderQuality::kLow)
+    m.shadow = std::make_unique<ShadowMap>(q == RenderQuality::kHigh ? 2048 : 1024);
+  m.splash_on = settings_.splashes && q != RenderQuality::kLow;
 
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
@@ -159,7 +195,8 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   glGenRenderbuffers(1, &m.msaa_color);
   glGenRenderbuffers(1, &m.msaa_depth);
   glBindRenderbuffer(GL_RENDERBUFFER, m.msaa_color);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, m.samples, GL_RGBA8, w, h);
+  // sRGB colour buffers: blending and the multisample resolve in linear space, one encoding.
+  glRenderbufferStorageMultisample(GL_RENDERBUFFER, m.samples, GL_SRGB8_ALPHA8, w, h);
   glBindRenderbuffer(GL_RENDERBUFFER, m.msaa_depth);
   glRenderbufferStorageMultisample(GL_RENDERBUFFER, m.samples, GL_DEPTH_COMPONENT24, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
@@ -170,11 +207,36 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   glGenFramebuffers(1, &m.resolve_fbo);
   glGenRenderbuffers(1, &m.resolve_color);
   glBindRenderbuffer(GL_RENDERBUFFER, m.resolve_color);
-  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, w, h);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, w, h);
   glBindFramebuffer(GL_FRAMEBUFFER, m.resolve_fbo);
   glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.resolve_color);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("OpenGL: the resolve framebuffer is incomplete");
+  if (m.scene_depth) {
+    glGenTextures(1, &m.depth_texture);
+    glBindTexture(GL_TEXTURE_2D, m.depth_texture);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glGenFramebuffers(1, &m.depth_fbo);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.depth_fbo);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m.depth_texture, 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw Error("OpenGL: the scene-depth framebuffer is incomplete");
+  }
+  glGenVertexArrays(1, &m.spray_vao);
+  glGenBuffers(1, &m.spray_vbo);
+  glBindVertexArray(m.spray_vao);
+  glBindBuffer(GL_ARRAY_BUFFER, m.spray_vbo);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 5 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
 
   glGenVertexArrays(1, &m.empty_vao);
   // About one grid cell per kOceanCellPixels squared.
@@ -190,10 +252,13 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m.ocean_ibo);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, m.ocean->indices().size() * sizeof(unsigned), m.ocean->indices().data(),
                GL_STATIC_DRAW);
+  constexpr GLsizei stride = OceanSurface::kFloatsPerVertex * sizeof(float);
   glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
   glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 1, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(6 * sizeof(float)));
   glBindVertexArray(0);
 
   const auto& bodies = sim.hydro().bodies();
@@ -242,6 +307,12 @@ SceneRenderer::~SceneRenderer() {
   glDeleteBuffers(1, &m.ocean_ibo);
   glDeleteVertexArrays(1, &m.ocean_vao);
   glDeleteVertexArrays(1, &m.empty_vao);
+  glDeleteBuffers(1, &m.spray_vbo);
+  glDeleteVertexArrays(1, &m.spray_vao);
+  if (m.depth_fbo) glDeleteFramebuffers(1, &m.depth_fbo);
+  if (m.depth_texture) glDeleteTextures(1, &m.depth_texture);
+  m.shadow.reset();
+  glDeleteProgram(m.spray);
   glDeleteFramebuffers(1, &m.msaa_fbo);
   glDeleteFramebuffers(1, &m.resolve_fbo);
   glDeleteRenderbuffers(1, &m.msaa_color);
@@ -255,6 +326,7 @@ SceneRenderer::~SceneRenderer() {
 std::string SceneRenderer::contextDescription() const { return impl_->context->description(); }
 int SceneRenderer::samples() const { return impl_->samples; }
 double SceneRenderer::lastPressureScale() const { return impl_->pressure_scale; }
+std::size_t SceneRenderer::splashParticleCount() const { return impl_->splashes.particles().size(); }
 
 namespace {
 
@@ -264,6 +336,17 @@ void setCommon(GLuint program, const Eigen::Vector3f& sun, const Camera& camera)
   const Eigen::Vector3f eye = camera.eye.cast<float>();
   glUniform3fv(glGetUniformLocation(program, "uEye"), 1, eye.data());
   glUniform1f(glGetUniformLocation(program, "uFogDensity"), 1.0f / 3600.0f);
+  glUniform1i(glGetUniformLocation(program, "uShadowMap"), 1);  // texture unit 1 (unit 2: scene depth)
+  glUniform1i(glGetUniformLocation(program, "uShadows"), 0);
+}
+
+// The shadow map's uniforms of a program in use, when there is one.
+void setShadow(GLuint program, const ShadowMap* shadow) {
+  if (!shadow) return;
+  glUniform1i(glGetUniformLocation(program, "uShadows"), 1);
+  glUniformMatrix4fv(glGetUniformLocation(program, "uLightViewProj"), 1, GL_FALSE,
+                     shadow->lightViewProjection().data());
+  glUniform1f(glGetUniformLocation(program, "uShadowTexel"), 1.0f / float(shadow->size()));
 }
 
 void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
@@ -271,6 +354,56 @@ void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
 }
 
 }  // namespace
+
+// The sun's shadow map: statics (not the deep ones) and bodies seen from the sun, over a sphere
+// round what the camera looks at, as large as the view's near field.
+void SceneRenderer::drawShadowMap(Impl& m, const Eigen::Vector3f& sun, const Camera& camera) {
+  const double radius = std::clamp(0.8 * (camera.eye - camera.target).norm() + 8.0, 12.0, 80.0);
+  m.shadow->begin(ShadowMap::sunViewProjection(sun, camera.target, radius));
+  const auto& statics = m.sim.staticBodies();
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    if (m.static_top[i] < -kInvisibleDepth) continue;
+    m.shadow->setModel(poseMatrix(statics[i].pose));
+    m.statics[i].draw();
+  }
+  const auto& bodies = m.sim.hydro().bodies();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    m.shadow->setModel(poseMatrix(bodies[i]->state().pose));
+    m.bodies[i].draw();
+  }
+  m.shadow->end();
+  glActiveTexture(GL_TEXTURE1);
+  glBindTexture(GL_TEXTURE_2D, m.shadow->texture());
+  glActiveTexture(GL_TEXTURE0);
+}
+
+// Splash droplets as point sprites after the sky (they do not write depth), blended.
+void SceneRenderer::drawSpray(Impl& m, const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& sun, const Camera& camera,
+                        int image_height) {
+  const auto& particles = m.splashes.particles();
+  if (particles.empty()) return;
+  m.spray_data.clear();
+  for (const auto& p : particles) {
+    const float fade = float(std::clamp(1.0 - p.age / p.life, 0.0, 1.0));
+    m.spray_data.insert(m.spray_data.end(), {float(p.position.x()), float(p.position.y()), float(p.position.z()),
+                                             float(p.size), 0.85f * fade});
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, m.spray_vbo);
+  glBufferData(GL_ARRAY_BUFFER, m.spray_data.size() * sizeof(float), m.spray_data.data(), GL_STREAM_DRAW);
+  setCommon(m.spray, sun, camera);
+  setMatrix(m.spray, "uViewProj", view_proj);
+  glUniform1f(glGetUniformLocation(m.spray, "uFocalPixels"),
+              float(0.5 * image_height / std::tan(0.5 * camera.fov_y_deg * kPi / 180.0)));
+  glEnable(GL_PROGRAM_POINT_SIZE);
+  glDepthMask(GL_FALSE);
+  glEnable(GL_BLEND);
+  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBindVertexArray(m.spray_vao);
+  glDrawArrays(GL_POINTS, 0, GLsizei(particles.size()));
+  glDisable(GL_BLEND);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_PROGRAM_POINT_SIZE);
+}
 
 // Holes open to the sea: dark discs facing the eye, lifted off the hull, with the solids (so the
 // sea drawn after them tints those under water). The solid program is in use.
@@ -296,6 +429,7 @@ void SceneRenderer::drawCompartmentWater(Impl& m) {
   glUseProgram(m.solid);
   glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
   glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 0);
+  glUniform1f(glGetUniformLocation(m.solid, "uWetTop"), -1000.0f);
   glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.45f);
   setMatrix(m.solid, "uModel", Eigen::Matrix4f::Identity());
   glDisable(GL_DEPTH_TEST);
@@ -320,12 +454,23 @@ Image SceneRenderer::render(const Camera& camera) {
   const double t = m.sim.time();
   const auto& bodies = m.sim.hydro().bodies();
   const bool pressure = settings_.pressure_view;
+  const WaveField& waves = m.sim.hydro().waves();
+
+  // The look effects' inputs: hulls and states; the time since the last frame.
+  m.looks.resize(bodies.size());
+  for (std::size_t i = 0; i < bodies.size(); ++i) m.looks[i] = BodyLook{&bodies[i]->hull(), bodies[i]->state()};
+  const double frame_dt = m.last_time >= 0.0 && t > m.last_time && t - m.last_time < 0.5 ? t - m.last_time : 0.0;
+  m.last_time = t;
+  m.foam.update(m.looks, t);
+  if (m.splash_on && frame_dt > 0.0) m.splashes.update(m.looks, waves, t, frame_dt);
+  if (m.shadow) drawShadowMap(m, sun, camera);
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
   glViewport(0, 0, w, h);
+  glEnable(GL_FRAMEBUFFER_SRGB);
   // What the partly transparent sea shows where nothing lies beneath it: the dark depths
-  // (the sky shader's colour below the horizon, in display values).
-  glClearColor(0.063f, 0.187f, 0.264f, 1.0f);
+  // (the sky shader's colour below the horizon), linear.
+  glClearColor(toneCurve(0.004f), toneCurve(0.035f), toneCurve(0.07f), 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
 
@@ -335,8 +480,19 @@ Image SceneRenderer::render(const Camera& camera) {
   // Solids.
   setCommon(m.solid, sun, camera);
   setMatrix(m.solid, "uViewProj", view_proj);
+  setShadow(m.solid, m.shadow.get());
   glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
-  glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 1);
+  // With the scene's depth the water itself absorbs along the view ray: no tint on the solids.
+  glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), m.scene_depth ? 0 : 1);
+  glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.0f);
+  {
+    // Wet band: the splash zone up to about 0.6 of the significant crest height, 4 sqrt(m0) / 2
+    // with m0 = sum A^2 / 2 (ramped), above a 5 cm film.
+    double m0 = 0.0;
+    for (const auto& c : waves.components()) m0 += 0.5 * c.amplitude * c.amplitude;
+    const double crest = 2.0 * std::sqrt(m0) * waves.ramp(t);
+    glUniform1f(glGetUniformLocation(m.solid, "uWetTop"), float(std::min(1.0, 0.05 + 0.6 * crest)));
+  }
   // Hulls and statics are closed and outward-oriented (validated meshes): their back faces
   // are never seen, and skipping them halves the rasteriser's work on solids.
   glEnable(GL_CULL_FACE);
@@ -396,23 +552,54 @@ Image SceneRenderer::render(const Camera& camera) {
     if (!lines.triangles.empty()) {
       m.moorings.fill(lines, [&](std::size_t t, int) { return colors[t]; });
       glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 1);
-      glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 1);
       setMatrix(m.solid, "uModel", Eigen::Matrix4f::Identity());
       m.moorings.draw();
       glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
     }
   }
 
-  // The sea, blended over what lies beneath it.
-  m.ocean->update(m.sim.hydro().waves(), t, camera.eye, view_proj.cast<double>().inverse());
+  // The solids' depth for the water's absorption along the view ray.
+  if (m.scene_depth) {
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
+    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.depth_fbo);
+    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
+    glActiveTexture(GL_TEXTURE2);
+    glBindTexture(GL_TEXTURE_2D, m.depth_texture);
+    glActiveTexture(GL_TEXTURE0);
+  }
+
+  // The sea over what lies beneath it: colour + framebuffer * transmittance (dual-source blend).
+  m.ocean->update(waves, t, camera.eye, view_proj.cast<double>().inverse(), &m.foam, m.crest_foam);
   glBindBuffer(GL_ARRAY_BUFFER, m.ocean_vbo);
   glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->vertices().size() * sizeof(float), m.ocean->vertices().data());
   glEnable(GL_BLEND);
-  glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+  glBlendFunc(GL_ONE, GL_SRC1_COLOR);
   setCommon(m.water, sun, camera);
+  setShadow(m.water, m.shadow.get());
   setMatrix(m.water, "uViewProj", view_proj);
+  setMatrix(m.water, "uInvViewProj", view_proj.inverse());
   glUniform1f(glGetUniformLocation(m.water, "uSeabedDepth"), float(m.seabed_depth));
-  glUniform1f(glGetUniformLocation(m.water, "uAlpha"), pressure ? 0.30f : 0.80f);
+  // The pressure view shows the hulls through a much clearer sea.
+  glUniform1f(glGetUniformLocation(m.water, "uClarity"), pressure ? 0.12f : 1.0f);
+  glUniform1f(glGetUniformLocation(m.water, "uTime"), float(t));
+  glUniform1i(glGetUniformLocation(m.water, "uDetail"), m.detail ? 1 : 0);
+  {
+    // Detail waves travel with the largest simulated component.
+    Eigen::Vector2f wind(1.0f, 0.0f);
+    double largest = 0.0;
+    for (const auto& c : waves.components())
+      if (c.amplitude > largest) {
+        largest = c.amplitude;
+        wind = Eigen::Vector2f(float(std::cos(c.heading)), float(std::sin(c.heading)));
+      }
+    glUniform2fv(glGetUniformLocation(m.water, "uWindDir"), 1, wind.data());
+  }
+  glUniform1f(glGetUniformLocation(m.water, "uPixelAngle"),
+              float(2.0 * std::tan(0.5 * camera.fov_y_deg * kPi / 180.0) / h));
+  glUniform1i(glGetUniformLocation(m.water, "uHaveSceneDepth"), m.scene_depth ? 1 : 0);
+  glUniform1i(glGetUniformLocation(m.water, "uSceneDepth"), 2);
+  glUniform2f(glGetUniformLocation(m.water, "uViewport"), float(w), float(h));
   glBindVertexArray(m.ocean_vao);
   glDrawElements(GL_TRIANGLES, GLsizei(m.ocean->indices().size()), GL_UNSIGNED_INT, nullptr);
   glDisable(GL_BLEND);
@@ -427,6 +614,7 @@ Image SceneRenderer::render(const Camera& camera) {
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
 
+  drawSpray(m, view_proj, sun, camera, h);
   drawCompartmentWater(m);
 
   if (pressure) {
@@ -456,6 +644,7 @@ Image SceneRenderer::render(const Camera& camera) {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
   glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored sRGB bytes as they are
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
   std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);

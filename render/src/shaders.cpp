@@ -5,30 +5,58 @@
 namespace bhydro::render::shaders {
 namespace {
 
-// Atmosphere and light shared by every program. Colours are linear; the fragment shaders
-// convert to display values at the end with a gamma of 2 (a square root: on a software
-// rasteriser every transcendental per pixel counts).
+// Atmosphere, light and the display transform shared by every program. Colours are linear
+// (scene colours are decoded from sRGB on the CPU); each program ends with toDisplay(), the
+// tone curve, and the framebuffer is sRGB (GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB), so the
+// sRGB encoding is applied exactly once, by the hardware, after blending in linear space.
 #define COMMON                                                                         \
   "#version 330 core\n"                                                                \
   "uniform vec3 uSunDir;\n"                                                            \
   "uniform vec3 uEye;\n"                                                               \
   "uniform float uFogDensity;\n"                                                       \
+  "uniform sampler2DShadow uShadowMap;\n"                                              \
+  "uniform mat4 uLightViewProj;\n"                                                     \
+  "uniform int uShadows;\n"                                                            \
+  "uniform float uShadowTexel;\n"                                                      \
   "const vec3 kSunColor = vec3(1.0, 0.93, 0.80);\n"                                    \
   "const vec3 kHorizon = vec3(0.55, 0.68, 0.84);\n"                                    \
   "const vec3 kZenith = vec3(0.05, 0.16, 0.48);\n"                                     \
-  "vec3 skyColor(vec3 d) {\n"                                                          \
+  "const vec3 kDepths = vec3(0.004, 0.035, 0.07);\n"                                   \
+  /* Analytic sky: zenith-to-horizon gradient (exponent 0.3 on the elevation's sine)      \
+     with a glow round the sun; the disc is added separately where it is seen directly. */ \
+  "vec3 skyDome(vec3 d) {\n"                                                           \
   "  float h = clamp(d.z, 0.0, 1.0);\n"                                                \
   "  vec3 c = mix(kHorizon, kZenith, pow(h, 0.3));\n"                                 \
   "  float s = max(dot(d, uSunDir), 0.0);\n"                                           \
-  "  c += kSunColor * (0.25 * pow(s, 6.0) + 6.0 * pow(s, 1500.0));\n"                  \
-  "  return c;\n"                                                                      \
+  "  return c + kSunColor * 0.25 * pow(s, 6.0);\n"                                     \
+  "}\n"                                                                                \
+  "vec3 skyColor(vec3 d) {\n"                                                          \
+  "  float s = max(dot(d, uSunDir), 0.0);\n"                                           \
+  "  return skyDome(d) + kSunColor * 6.0 * pow(s, 1500.0);\n"                          \
   "}\n"                                                                                \
   "vec3 applyFog(vec3 c, vec3 p) {\n"                                                  \
   "  float d = length(p - uEye);\n"                                                    \
   "  float f = 1.0 - exp(-d * uFogDensity);\n"                                         \
   "  return mix(c, kHorizon, f);\n"                                                    \
   "}\n"                                                                                \
-  "vec3 toDisplay(vec3 c) { return sqrt(c / (1.0 + 0.15 * c)); }\n"
+  /* Filmic tone curve: Narkowicz's fit of the ACES reference rendering transform        \
+     ("ACES Filmic Tone Mapping Curve", 2015), exposure 0.8; output linear in [0, 1]. */  \
+  "vec3 toDisplay(vec3 c) {\n"                                                         \
+  "  vec3 x = 0.8 * c;\n"                                                              \
+  "  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);\n" \
+  "}\n"                                                                                \
+  /* Sun visibility from the shadow map: four bilinear depth-compare taps (PCF). */       \
+  "float shadowFactor(vec3 p, vec3 n) {\n"                                             \
+  "  if (uShadows == 0) return 1.0;\n"                                                 \
+  "  vec4 l = uLightViewProj * vec4(p + 0.04 * n, 1.0);\n"                             \
+  "  vec3 s = l.xyz / l.w * 0.5 + 0.5;\n"                                              \
+  "  if (s.z >= 1.0) return 1.0;\n"                                                    \
+  "  float o = 0.75 * uShadowTexel;\n"                                                 \
+  "  return 0.25 * (texture(uShadowMap, vec3(s.x - o, s.y - o, s.z)) +\n"              \
+  "                 texture(uShadowMap, vec3(s.x + o, s.y - o, s.z)) +\n"              \
+  "                 texture(uShadowMap, vec3(s.x - o, s.y + o, s.z)) +\n"              \
+  "                 texture(uShadowMap, vec3(s.x + o, s.y + o, s.z)));\n"              \
+  "}\n"
 
 }  // namespace
 
@@ -50,63 +78,145 @@ void main() {
   vec3 d = normalize(far.xyz / far.w - uEye);
   // Below the horizon only the water's depths can be seen (through the partly transparent
   // surface): dark water, fading into the horizon haze at grazing angles.
-  vec3 c = d.z >= 0.0 ? skyColor(d) : mix(vec3(0.004, 0.035, 0.07), kHorizon, exp(d.z * 25.0));
+  vec3 c = d.z >= 0.0 ? skyColor(d) : mix(kDepths, kHorizon, exp(d.z * 25.0));
   fragColor = vec4(toDisplay(c), 1.0);
 })";
 
-// Water. The grid has a vertex every ~6 pixels, so everything that varies slowly over the
-// surface is computed per vertex: the Fresnel term (Schlick, n = 1.33), the reflected sky, the
-// colour of the water body (lighter on crests and over a shallow sea bed), the fog. The
-// fragment shader adds only the sun's glitter, which needs the per-pixel normal.
+// Water. Per vertex: position, the normal of the simulated waves (from the grid), the foam, the
+// fog. Per fragment: render-only detail waves, Fresnel reflection of the sky, the sun's glitter,
+// absorption along the refracted view ray, foam. Drawn with dual-source blending,
+//   framebuffer = colour + framebuffer * transmittance (per channel),
+// so that what lies under the surface (hulls, the sea bed) is seen through water that absorbs
+// red first (Beer-Lambert), and never through foam.
 const char* const kWaterVertex = COMMON R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
+layout(location = 2) in float aFoam;
 uniform mat4 uViewProj;
-uniform float uSeabedDepth;   // m below calm water, or a large number
-uniform float uAlpha;         // opacity looking straight down
 out vec3 vPos;
 out vec3 vNormal;
-out vec3 vColor;              // water body and sky reflection, before fog
-out vec2 vFogAlpha;           // fog factor, opacity
+out float vFoam;
+out float vFog;
 void main() {
   vPos = aPos;
   vNormal = aNormal;
-  vec3 n = normalize(aNormal);
-  vec3 v = normalize(uEye - aPos);
-  if (dot(n, v) < 0.0) n = -n;
-  float cosT = clamp(dot(n, v), 0.0, 1.0);
-  float m = 1.0 - cosT;
-  float m2 = m * m;
-  float F = 0.02 + 0.98 * m2 * m2 * m;
-  vec3 r = reflect(-v, n);
-  r.z = abs(r.z);
-  vec3 sky = skyColor(r);
-  vec3 deep = vec3(0.005, 0.045, 0.085);
-  vec3 shallow = vec3(0.03, 0.22, 0.24);
-  float crest = clamp(0.5 + 0.35 * aPos.z, 0.0, 1.0);
-  float shoal = exp(-uSeabedDepth / 6.0);
-  vec3 body = mix(deep, shallow, clamp(0.35 * crest + shoal, 0.0, 1.0));
-  body *= 0.6 + 0.6 * max(dot(n, uSunDir), 0.0);
-  vColor = mix(body, sky, F);
-  float dist = length(uEye - aPos);
-  vFogAlpha = vec2(1.0 - exp(-dist * uFogDensity), mix(uAlpha, 1.0, max(F, clamp(dist / 250.0, 0.0, 1.0))));
+  vFoam = aFoam;
+  vFog = 1.0 - exp(-length(uEye - aPos) * uFogDensity);
   gl_Position = uViewProj * vec4(aPos, 1.0);
 })";
 
 const char* const kWaterFragment = COMMON R"(
+uniform float uSeabedDepth;   // m below calm water of a flat sea bed, or a large number
+uniform float uClarity;       // multiplies the absorption (1: sea water; less: clearer)
+uniform float uTime;          // s
+uniform int uDetail;          // render-only detail waves on/off
+uniform vec2 uWindDir;        // unit: the dominant direction of travel of the simulated waves
+uniform float uPixelAngle;    // rad per pixel (vertical field of view / height)
+uniform int uHaveSceneDepth;  // uSceneDepth holds the depth of the solids drawn before
+uniform sampler2D uSceneDepth;
+uniform mat4 uInvViewProj;
+uniform vec2 uViewport;       // pixels
 in vec3 vPos;
 in vec3 vNormal;
-in vec3 vColor;
-in vec2 vFogAlpha;
-out vec4 fragColor;
+in float vFoam;
+in float vFog;
+layout(location = 0, index = 0) out vec4 fragColor;
+layout(location = 0, index = 1) out vec4 fragTransmit;
+
+// Render-only detail: eight short gravity waves (0.25 to 6.7 m, steepness a k = 0.08 each, in a
+// fan about the main direction, w^2 = g k) that the physics never sees. Their mean square slope,
+// sum (a k)^2 / 2 = 0.026, is Cox & Munk's (1954) for a 5 m/s wind. A component shorter than
+// about eight pixels' footprint is not drawn (it would alias) but kept as microfacet roughness.
+const float kDetailSteepness = 0.08;
+const float kDetailAngles[8] = float[8](0.0, 0.62, -0.48, 1.1, -0.95, 0.3, -0.22, 1.6);
+vec3 detailSlope(vec2 p, float footprint) {
+  vec2 slope = vec2(0.0);
+  float unresolved = 0.0;
+  float lambda = 0.25;
+  for (int i = 0; i < 8; ++i) {
+    float k = 6.2831853 / lambda;
+    float fade = clamp(lambda / (8.0 * footprint) - 1.0, 0.0, 1.0);
+    float c = cos(kDetailAngles[i]), s = sin(kDetailAngles[i]);
+    vec2 dir = vec2(uWindDir.x * c - uWindDir.y * s, uWindDir.x * s + uWindDir.y * c);
+    float w = sqrt(9.81 * k);
+    // eta_i = a cos(k dir.p - w t + phase_i): slope = -a k dir sin(...)
+    slope -= fade * kDetailSteepness * dir * sin(k * dot(dir, p) - w * uTime + 1.7 * float(i));
+    unresolved += (1.0 - fade) * 0.5 * kDetailSteepness * kDetailSteepness;
+    lambda *= 1.6;
+  }
+  return vec3(slope, unresolved);
+}
+
+// GGX (Trowbridge-Reitz) normal distribution (Walter et al. 2007, eq. 33), alpha^2 = a2.
+float ggx(float nh, float a2) {
+  float d = nh * nh * (a2 - 1.0) + 1.0;
+  return a2 / (3.14159265 * d * d);
+}
+
 void main() {
+  vec3 toEye = uEye - vPos;
+  float dist = length(toEye);
+  vec3 v = toEye / dist;
   vec3 n = normalize(vNormal);
-  vec3 v = normalize(uEye - vPos);
   if (dot(n, v) < 0.0) n = -n;
+  // Roughness: the unresolved slope variance of the grid's own waves plus that of the detail.
+  float a2 = 0.0025;
+  if (uDetail != 0) {
+    float footprint = dist * uPixelAngle / max(v.z, 0.12);
+    vec3 d = detailSlope(vPos.xy, footprint);
+    n = normalize(n + vec3(d.xy, 0.0));
+    if (dot(n, v) < 0.02) n = normalize(n + (0.02 - dot(n, v)) * v);
+    a2 += d.z;
+  } else {
+    a2 += 0.02;
+  }
+  float nv = max(dot(n, v), 1e-3);
+  // Schlick (1994) to the Fresnel reflectance of water, F0 = ((1.33 - 1) / (1.33 + 1))^2 = 0.02.
+  float m = 1.0 - nv;
+  float m2 = m * m;
+  float F = 0.02 + 0.98 * m2 * m2 * m;
   vec3 r = reflect(-v, n);
-  vec3 c = vColor + kSunColor * 1.2 * pow(max(dot(r, uSunDir), 0.0), 180.0);
-  c = mix(c, kHorizon, vFogAlpha.x);
-  fragColor = vec4(toDisplay(c), vFogAlpha.y);
+  r.z = abs(r.z);
+  vec3 sky = skyDome(r);
+  float lit = shadowFactor(vPos, vec3(0.0, 0.0, 1.0));
+  // Sun glitter: microfacet specular D F / (4 n.v) with the sun's irradiance (Cook-Torrance, G ~ 1).
+  vec3 h = normalize(uSunDir + v);
+  float nh = max(dot(n, h), 0.0);
+  float vh = max(dot(v, h), 0.0);
+  float Fh = 0.02 + 0.98 * pow(1.0 - vh, 5.0);
+  float nl = max(dot(n, uSunDir), 0.0);
+  vec3 glitter = kSunColor * 3.0 * lit * ggx(nh, a2) * Fh * step(0.0, nl) / (4.0 * nv);
+  // Refraction into the water body: the view ray bends towards the normal (Snell, n = 1.33);
+  // the path length to what lies beneath (the solid drawn there, or a flat sea bed) sets the
+  // absorption, exp(-sigma d) per channel. sigma (1/m): pure water's absorption at 680, 550,
+  // 450 nm (Pope & Fry 1997: 0.45, 0.056, 0.015) plus coastal turbidity.
+  vec3 rd = refract(-v, n, 0.7519);
+  float path = (vPos.z + uSeabedDepth) / max(-rd.z, 0.05);
+  if (uHaveSceneDepth != 0) {
+    float depth = texture(uSceneDepth, gl_FragCoord.xy / uViewport).r;
+    if (depth < 1.0) {
+      vec4 q = uInvViewProj * vec4(2.0 * gl_FragCoord.xy / uViewport - 1.0, 2.0 * depth - 1.0, 1.0);
+      path = min(path, length(q.xyz / q.w - vPos));
+    }
+  }
+  vec3 sigma = vec3(0.46, 0.085, 0.06) * uClarity;
+  vec3 T = exp(-sigma * max(path, 0.0));
+  // Light scattered back up by the water body: the deep colour, lit by sun and sky.
+  vec3 scatter = vec3(0.012, 0.10, 0.13) * (0.35 + 0.65 * max(uSunDir.z, 0.0) * lit);
+  vec3 colour = F * sky + glitter + (1.0 - F) * (1.0 - T) * scatter;
+  vec3 transmit = (1.0 - F) * T;
+  // Foam: white water, broken up by two slow oblique ripples so that it reads as patches.
+  if (vFoam > 0.0) {
+    float pattern = 0.5 + 0.5 * sin(2.3 * vPos.x + 0.7 * uTime) * sin(2.9 * vPos.y - 0.5 * uTime + 1.3 * vPos.x);
+    float cover = clamp(vFoam * (0.45 + 0.9 * pattern) * 1.25, 0.0, 1.0);
+    vec3 foam = vec3(0.85) * (0.45 * (0.5 + 0.5 * n.z) + 0.8 * kSunColor * nl * lit);
+    colour = mix(colour, foam, cover);
+    transmit *= 1.0 - cover;
+  }
+  colour = mix(colour, kHorizon, vFog);
+  transmit *= 1.0 - vFog;
+  fragColor = vec4(toDisplay(colour), 1.0);
+  fragTransmit = vec4(transmit, 1.0);
 })";
 
 const char* const kSolidVertex = R"(#version 330 core
@@ -126,14 +236,18 @@ void main() {
   gl_Position = uViewProj * w;
 })";
 
-// Solids: sun diffuse with a sky/sea hemisphere ambient and a little specular. Below the calm
-// waterline the colour fades to the water's with depth (the water drawn over it is partly
-// transparent). uUnlit draws colour as is (the pressure view's scale, the waterline).
+// Solids: sun diffuse (shadowed by the shadow map) with a sky/sea hemisphere ambient (the
+// normal's share of sky and of darker sea light: a cheap ambient occlusion for faces turned
+// down) and a little specular. Wet band: below uWetTop (the splash zone round the calm
+// waterline) surfaces are darker and shinier, as wet materials are (Lekner & Dorf 1988).
+// uUnderwaterTint: below calm water the colour fades to the depths' (when the water does not
+// absorb by itself). uUnlit draws colour as is (the pressure view's scale, the waterline).
 // uTransparency (0 unless set: opaque) lets the compartment water be drawn see-through.
 const char* const kSolidFragment = COMMON R"(
 uniform int uUnlit;
 uniform int uUnderwaterTint;
 uniform float uTransparency;
+uniform float uWetTop;        // m, top of the wet band; <= -100: none
 in vec3 vPos;
 in vec3 vNormal;
 in vec3 vColor;
@@ -144,18 +258,46 @@ void main() {
     vec3 n = normalize(vNormal);
     vec3 v = normalize(uEye - vPos);
     if (dot(n, v) < 0.0) n = -n;
+    float wet = 1.0 - smoothstep(uWetTop - 0.03, uWetTop + 0.03, vPos.z);
+    c *= 1.0 - 0.45 * wet;
     float diffuse = max(dot(n, uSunDir), 0.0);
-    vec3 ambient = mix(vec3(0.20, 0.22, 0.24), vec3(0.35, 0.42, 0.52), 0.5 + 0.5 * n.z);
+    if (diffuse > 0.0) diffuse *= shadowFactor(vPos, n);
+    vec3 ambient = mix(vec3(0.16, 0.18, 0.20), vec3(0.35, 0.42, 0.52), 0.5 + 0.5 * n.z);
     vec3 h = normalize(uSunDir + v);
-    float spec = pow(max(dot(n, h), 0.0), 40.0) * 0.15;
+    float spec = pow(max(dot(n, h), 0.0), mix(40.0, 120.0, wet)) * mix(0.15, 0.5, wet) * step(1e-4, diffuse);
     c = c * (ambient + 0.95 * kSunColor * diffuse) + kSunColor * spec;
   }
   if (uUnderwaterTint != 0 && vPos.z < 0.0) {
     float k = 1.0 - exp(vPos.z * 0.45);
-    c = mix(c, vec3(0.004, 0.035, 0.07), k);  // towards the colour of the depths (sky shader)
+    c = mix(c, kDepths, k);  // towards the colour of the depths (sky shader)
   }
   c = applyFog(c, vPos);
   fragColor = vec4(toDisplay(c), 1.0 - uTransparency);
+})";
+
+// Splash droplets: point sprites sized by their diameter and distance, round, fading with age.
+const char* const kSprayVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+layout(location = 1) in vec2 aSizeFade;   // diameter m, opacity
+uniform mat4 uViewProj;
+uniform vec3 uEye;
+uniform float uFocalPixels;               // pixels per radian at the screen centre
+out float vFade;
+void main() {
+  vFade = aSizeFade.y;
+  gl_Position = uViewProj * vec4(aPos, 1.0);
+  gl_PointSize = clamp(uFocalPixels * aSizeFade.x / max(length(aPos - uEye), 0.1), 1.0, 48.0);
+})";
+
+const char* const kSprayFragment = COMMON R"(
+in float vFade;
+out vec4 fragColor;
+void main() {
+  vec2 q = 2.0 * gl_PointCoord - 1.0;
+  float r2 = dot(q, q);
+  if (r2 > 1.0) discard;
+  vec3 c = vec3(0.9) * (0.55 + 0.6 * kSunColor * max(uSunDir.z, 0.0));
+  fragColor = vec4(toDisplay(c), vFade * (1.0 - r2));
 })";
 
 }  // namespace bhydro::render::shaders

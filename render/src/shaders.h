@@ -10,5 +10,7 @@ extern const char* const kWaterVertex;
 extern const char* const kWaterFragment;
 extern const char* const kSolidVertex;
 extern const char* const kSolidFragment;
+extern const char* const kSprayVertex;
+extern const char* const kSprayFragment;
 
 }  // namespace bhydro::render::shaders

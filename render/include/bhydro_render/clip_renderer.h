@@ -20,7 +20,8 @@ struct ClipOptions {
   double fps = 30.0;
   double duration = 0.0;               // simulated seconds filmed; 0: the scene's duration
   double start = 0.0;                  // simulated seconds run before the first frame
-  int samples = 4;                     // multisampling
+  int samples = -1;                    // multisampling; -1: by quality (0 at low, 4 otherwise)
+  std::string quality = "high";        // low, medium or high (RenderQuality, scene_renderer.h)
   bool progress = true;                // progress bar on stderr
   std::optional<bool> pressure_view;   // overrides the scene's render.pressure_view
   std::string camera_mode;             // overrides render.camera.mode when not empty

@@ -15,6 +15,14 @@
 
 namespace bhydro::render {
 
+// What the look costs (docs/performance-render.md): kLow draws the waves, Fresnel sky and glitter,
+// hull and wake foam only; kMedium adds the render-only detail waves, crest foam, splashes and a
+// 1024-texel shadow map; kHigh a 2048-texel shadow map and the sea bed and hulls seen through
+// water that absorbs along the view ray (the scene's depth).
+enum class RenderQuality { kLow, kMedium, kHigh };
+// "low", "medium", "high"; anything else is a bhydro::Error naming `what` and the value.
+RenderQuality parseRenderQuality(const std::string& text, const std::string& what);
+
 struct RenderSettings {
   int width = 1280;
   int height = 720;
@@ -23,6 +31,11 @@ struct RenderSettings {
   bool pressure_view = false;       // engineer's view; needs enablePressureRecording()
   double sun_elevation_deg = 30.0;
   double sun_azimuth_deg = 200.0;   // from +x towards +y
+  RenderQuality quality = RenderQuality::kHigh;
+  // Each effect on its own, for tests and measurements; quality switches them off, never on.
+  bool shadows = true;              // sun shadow map (medium, high)
+  bool splashes = true;             // splash and spray particles (medium, high)
+  bool foam = true;                 // crest foam (medium, high); hull and wake foam (all)
 };
 
 // Asks every body's Froude-Krylov model to record its triangle pressures and waterline, which
@@ -47,11 +60,16 @@ class SceneRenderer {
   int samples() const;
   // Pressure mapped to the top of the scale in the last pressure-view frame, Pa.
   double lastPressureScale() const;
+  // Splash droplets alive after the last frame.
+  std::size_t splashParticleCount() const;
 
  private:
   struct Impl;
   static void drawHoles(Impl& m, const Camera& camera, int image_height);
   static void drawCompartmentWater(Impl& m);
+  static void drawShadowMap(Impl& m, const Eigen::Vector3f& sun, const Camera& camera);
+  static void drawSpray(Impl& m, const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& sun, const Camera& camera,
+                        int image_height);
   std::unique_ptr<Impl> impl_;
   RenderSettings settings_;
 };
