@@ -161,8 +161,9 @@ void main() {
   if (dot(n, v) < 0.0) n = -n;
   // Roughness: the unresolved slope variance of the grid's own waves plus that of the detail.
   float a2 = 0.0025;
+  // What one pixel covers on the water, m, stretched by the view's incidence.
+  float footprint = dist * uPixelAngle / max(v.z, 0.12);
   if (uDetail != 0) {
-    float footprint = dist * uPixelAngle / max(v.z, 0.12);
     vec3 d = detailSlope(vPos.xy, footprint);
     n = normalize(n + vec3(d.xy, 0.0));
     if (dot(n, v) < 0.02) n = normalize(n + (0.02 - dot(n, v)) * v);
@@ -189,7 +190,8 @@ void main() {
   // Refraction into the water body: the view ray bends towards the normal (Snell, n = 1.33);
   // the path length to what lies beneath (the solid drawn there, or a flat sea bed) sets the
   // absorption, exp(-sigma d) per channel. sigma (1/m): pure water's absorption at 680, 550,
-  // 450 nm (Pope & Fry 1997: 0.45, 0.056, 0.015) plus coastal turbidity.
+  // 450 nm (Pope & Fry 1997: 0.45, 0.056, 0.015) plus the attenuation of turbid harbour water
+  // (about 0.15 /m: a sea bed 4.5 m down is just visible).
   vec3 rd = refract(-v, n, 0.7519);
   float path = (vPos.z + uSeabedDepth) / max(-rd.z, 0.05);
   if (uHaveSceneDepth != 0) {
@@ -199,16 +201,22 @@ void main() {
       path = min(path, length(q.xyz / q.w - vPos));
     }
   }
-  vec3 sigma = vec3(0.46, 0.085, 0.06) * uClarity;
+  vec3 sigma = vec3(0.55, 0.2, 0.17) * uClarity;
   vec3 T = exp(-sigma * max(path, 0.0));
   // Light scattered back up by the water body: the deep colour, lit by sun and sky.
   vec3 scatter = vec3(0.012, 0.10, 0.13) * (0.35 + 0.65 * max(uSunDir.z, 0.0) * lit);
   vec3 colour = F * sky + glitter + (1.0 - F) * (1.0 - T) * scatter;
   vec3 transmit = (1.0 - F) * T;
-  // Foam: white water, broken up by two slow oblique ripples so that it reads as patches.
+  // Foam: white water, broken into streaks and patches by three slow ripples at odd angles and
+  // scales (2.9, 1.9, 1.15 m); the more foam, the more of the pattern is covered. Where a pixel
+  // is too coarse for the pattern it is replaced by its mean cover.
   if (vFoam > 0.0) {
-    float pattern = 0.5 + 0.5 * sin(2.3 * vPos.x + 0.7 * uTime) * sin(2.9 * vPos.y - 0.5 * uTime + 1.3 * vPos.x);
-    float cover = clamp(vFoam * (0.45 + 0.9 * pattern) * 1.25, 0.0, 1.0);
+    vec2 p = vPos.xy;
+    float pattern = (sin(dot(p, vec2(2.0, 0.9)) + 0.6 * uTime) + sin(dot(p, vec2(-1.1, 3.1)) - 0.4 * uTime) +
+                     sin(dot(p, vec2(4.6, -2.9)) + 0.9 * uTime)) / 6.0 + 0.5;
+    float patterned = smoothstep(1.0 - vFoam, 1.25 - 0.8 * vFoam, pattern) * min(1.0, 2.5 * vFoam);
+    float resolved = clamp(1.15 / (6.0 * footprint) - 0.5, 0.0, 1.0);
+    float cover = mix(0.8 * vFoam, patterned, resolved);
     vec3 foam = vec3(0.85) * (0.45 * (0.5 + 0.5 * n.z) + 0.8 * kSunColor * nl * lit);
     colour = mix(colour, foam, cover);
     transmit *= 1.0 - cover;

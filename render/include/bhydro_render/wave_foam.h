@@ -29,9 +29,9 @@ void surfaceJacobians(const WaveField& waves, double t, const double* x, const d
                       double* jacobian_out);
 
 struct FoamSettings {
-  double jacobian_start = 0.88;    // J above which a crest carries no foam, -
-  double jacobian_full = 0.62;     // J at and below which a crest is white, -
-  double hull_foam_width = 0.6;    // m, e-folding distance of the foam round a hull at the waterline
+  double jacobian_start = 0.82;    // J above which a crest carries no foam, -
+  double jacobian_full = 0.6;      // J at and below which a crest is white, -
+  double hull_foam_width = 0.4;    // m, e-folding distance of the foam round a hull at the waterline
   double hull_band = 0.6;          // m, above/below the waterline within which a hull makes foam
   double wake_min_speed = 0.3;     // m/s, slower hulls leave no wake
   double wake_interval_s = 0.2;    // s between wake patches
