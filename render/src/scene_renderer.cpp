@@ -362,7 +362,8 @@ void SceneRenderer::drawShadowMap(Impl& m, const Eigen::Vector3f& sun, const Cam
   m.shadow->begin(ShadowMap::sunViewProjection(sun, camera.target, radius));
   const auto& statics = m.sim.staticBodies();
   for (std::size_t i = 0; i < statics.size(); ++i) {
-    if (m.static_top[i] < -kInvisibleDepth) continue;
+    // A plane (the sea bed) shades nothing above it, and would fill the whole map.
+    if (m.static_top[i] < -kInvisibleDepth || statics[i].def->shape == "plane") continue;
     m.shadow->setModel(poseMatrix(statics[i].pose));
     m.statics[i].draw();
   }
@@ -570,7 +571,9 @@ Image SceneRenderer::render(const Camera& camera) {
   }
 
   // The sea over what lies beneath it: colour + framebuffer * transmittance (dual-source blend).
-  m.ocean->update(waves, t, camera.eye, view_proj.cast<double>().inverse(), &m.foam, m.crest_foam);
+  // The pressure view keeps the hulls in sight: no foam.
+  m.ocean->update(waves, t, camera.eye, view_proj.cast<double>().inverse(), pressure ? nullptr : &m.foam,
+                  m.crest_foam);
   glBindBuffer(GL_ARRAY_BUFFER, m.ocean_vbo);
   glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->vertices().size() * sizeof(float), m.ocean->vertices().data());
   glEnable(GL_BLEND);

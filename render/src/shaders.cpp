@@ -45,17 +45,17 @@ namespace {
   "  vec3 x = 0.8 * c;\n"                                                              \
   "  return clamp((x * (2.51 * x + 0.03)) / (x * (2.43 * x + 0.59) + 0.14), 0.0, 1.0);\n" \
   "}\n"                                                                                \
-  /* Sun visibility from the shadow map: four bilinear depth-compare taps (PCF). */       \
+  "vec3 shadowCoord(vec3 p, vec3 n) {\n"                                               \
+  "  vec4 l = uLightViewProj * vec4(p + 0.04 * n, 1.0);\n"                             \
+  "  return l.xyz / l.w * 0.5 + 0.5;\n"                                                \
+  "}\n"                                                                                \
+  /* Sun visibility from the shadow map: one bilinear depth-compare lookup, which blends four  \
+     depth tests (2 x 2 percentage-closer filtering); more taps cost too much on llvmpipe,  \
+     where the sea bed under the water covers half the screen. */                           \
   "float shadowFactor(vec3 p, vec3 n) {\n"                                             \
   "  if (uShadows == 0) return 1.0;\n"                                                 \
-  "  vec4 l = uLightViewProj * vec4(p + 0.04 * n, 1.0);\n"                             \
-  "  vec3 s = l.xyz / l.w * 0.5 + 0.5;\n"                                              \
-  "  if (s.z >= 1.0) return 1.0;\n"                                                    \
-  "  float o = 0.75 * uShadowTexel;\n"                                                 \
-  "  return 0.25 * (texture(uShadowMap, vec3(s.x - o, s.y - o, s.z)) +\n"              \
-  "                 texture(uShadowMap, vec3(s.x + o, s.y - o, s.z)) +\n"              \
-  "                 texture(uShadowMap, vec3(s.x - o, s.y + o, s.z)) +\n"              \
-  "                 texture(uShadowMap, vec3(s.x + o, s.y + o, s.z)));\n"              \
+  "  vec3 s = shadowCoord(p, n);\n"                                                    \
+  "  return s.z >= 1.0 ? 1.0 : texture(uShadowMap, s);\n"                              \
   "}\n"
 
 }  // namespace
@@ -83,8 +83,10 @@ void main() {
 })";
 
 // Water. Per vertex: position, the normal of the simulated waves (from the grid), the foam, the
-// fog. Per fragment: render-only detail waves, Fresnel reflection of the sky, the sun's glitter,
-// absorption along the refracted view ray, foam. Drawn with dual-source blending,
+// fog, and what varies slowly over the surface: the reflected sky and the absorption down to a
+// flat sea bed along the refracted view ray (each vertex is a few pixels apart; on a software
+// rasteriser every per-pixel instruction counts). Per fragment: render-only detail waves, the
+// Fresnel factor, the sun's glitter, the absorption down to the solid drawn beneath, foam. Drawn with dual-source blending,
 //   framebuffer = colour + framebuffer * transmittance (per channel),
 // so that what lies under the surface (hulls, the sea bed) is seen through water that absorbs
 // red first (Beer-Lambert), and never through foam.
@@ -93,20 +95,37 @@ layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
 layout(location = 2) in float aFoam;
 uniform mat4 uViewProj;
+uniform float uSeabedDepth;   // m below calm water of a flat sea bed, or a large number
+uniform float uClarity;       // multiplies the absorption (1: sea water; less: clearer)
 out vec3 vPos;
 out vec3 vNormal;
 out float vFoam;
 out float vFog;
+out vec3 vSky;                // sky reflected by the simulated waves' normal
+out vec3 vTransmit;           // transmittance down to a flat sea bed
+// Absorption coefficients, 1/m: pure water's absorption at 680, 550 and 450 nm (Pope & Fry
+// 1997: 0.45, 0.056, 0.015) plus the attenuation of turbid harbour water (about 0.15 /m: a sea
+// bed 4.5 m down is just visible).
+const vec3 kSigma = vec3(0.55, 0.2, 0.17);
 void main() {
   vPos = aPos;
   vNormal = aNormal;
   vFoam = aFoam;
+  vec3 v = normalize(uEye - aPos);
+  vec3 n = normalize(aNormal);
+  if (dot(n, v) < 0.0) n = -n;
   vFog = 1.0 - exp(-length(uEye - aPos) * uFogDensity);
+  vec3 r = reflect(-v, n);
+  r.z = abs(r.z);
+  vSky = skyDome(r);
+  // Refraction into the water body: the view ray bends towards the normal (Snell, n = 1.33);
+  // Beer-Lambert along it, exp(-sigma d) per channel.
+  vec3 rd = refract(-v, n, 0.7519);
+  vTransmit = exp(-kSigma * uClarity * max(0.0, (aPos.z + uSeabedDepth) / max(-rd.z, 0.05)));
   gl_Position = uViewProj * vec4(aPos, 1.0);
 })";
 
 const char* const kWaterFragment = COMMON R"(
-uniform float uSeabedDepth;   // m below calm water of a flat sea bed, or a large number
 uniform float uClarity;       // multiplies the absorption (1: sea water; less: clearer)
 uniform float uTime;          // s
 uniform int uDetail;          // render-only detail waves on/off
@@ -120,20 +139,22 @@ in vec3 vPos;
 in vec3 vNormal;
 in float vFoam;
 in float vFog;
+in vec3 vSky;
+in vec3 vTransmit;
 layout(location = 0, index = 0) out vec4 fragColor;
 layout(location = 0, index = 1) out vec4 fragTransmit;
 
-// Render-only detail: eight short gravity waves (0.25 to 6.7 m, steepness a k = 0.08 each, in a
+// Render-only detail: six short gravity waves (0.4 to 4.2 m, steepness a k = 0.09 each, in a
 // fan about the main direction, w^2 = g k) that the physics never sees. Their mean square slope,
-// sum (a k)^2 / 2 = 0.026, is Cox & Munk's (1954) for a 5 m/s wind. A component shorter than
+// sum (a k)^2 / 2 = 0.024, is about Cox & Munk's (1954) for a 5 m/s wind. A component shorter than
 // about eight pixels' footprint is not drawn (it would alias) but kept as microfacet roughness.
-const float kDetailSteepness = 0.08;
-const float kDetailAngles[8] = float[8](0.0, 0.62, -0.48, 1.1, -0.95, 0.3, -0.22, 1.6);
+const float kDetailSteepness = 0.09;
+const float kDetailAngles[6] = float[6](0.0, 0.62, -0.48, 1.1, -0.95, 0.3);
 vec3 detailSlope(vec2 p, float footprint) {
   vec2 slope = vec2(0.0);
   float unresolved = 0.0;
-  float lambda = 0.25;
-  for (int i = 0; i < 8; ++i) {
+  float lambda = 0.4;
+  for (int i = 0; i < 6; ++i) {
     float k = 6.2831853 / lambda;
     float fade = clamp(lambda / (8.0 * footprint) - 1.0, 0.0, 1.0);
     float c = cos(kDetailAngles[i]), s = sin(kDetailAngles[i]);
@@ -176,36 +197,29 @@ void main() {
   float m = 1.0 - nv;
   float m2 = m * m;
   float F = 0.02 + 0.98 * m2 * m2 * m;
-  vec3 r = reflect(-v, n);
-  r.z = abs(r.z);
-  vec3 sky = skyDome(r);
   float lit = shadowFactor(vPos, vec3(0.0, 0.0, 1.0));
   // Sun glitter: microfacet specular D F / (4 n.v) with the sun's irradiance (Cook-Torrance, G ~ 1).
   vec3 h = normalize(uSunDir + v);
   float nh = max(dot(n, h), 0.0);
   float vh = max(dot(v, h), 0.0);
-  float Fh = 0.02 + 0.98 * pow(1.0 - vh, 5.0);
+  float mh = 1.0 - vh;
+  float mh2 = mh * mh;
+  float Fh = 0.02 + 0.98 * mh2 * mh2 * mh;
   float nl = max(dot(n, uSunDir), 0.0);
   vec3 glitter = kSunColor * 3.0 * lit * ggx(nh, a2) * Fh * step(0.0, nl) / (4.0 * nv);
-  // Refraction into the water body: the view ray bends towards the normal (Snell, n = 1.33);
-  // the path length to what lies beneath (the solid drawn there, or a flat sea bed) sets the
-  // absorption, exp(-sigma d) per channel. sigma (1/m): pure water's absorption at 680, 550,
-  // 450 nm (Pope & Fry 1997: 0.45, 0.056, 0.015) plus the attenuation of turbid harbour water
-  // (about 0.15 /m: a sea bed 4.5 m down is just visible).
-  vec3 rd = refract(-v, n, 0.7519);
-  float path = (vPos.z + uSeabedDepth) / max(-rd.z, 0.05);
+  // Absorption down to what lies beneath: a flat sea bed (per vertex) or, with the scene's depth,
+  // the solid drawn there, whichever is nearer (the straight ray to it: a screen-space lookup).
+  vec3 T = vTransmit;
   if (uHaveSceneDepth != 0) {
     float depth = texture(uSceneDepth, gl_FragCoord.xy / uViewport).r;
     if (depth < 1.0) {
       vec4 q = uInvViewProj * vec4(2.0 * gl_FragCoord.xy / uViewport - 1.0, 2.0 * depth - 1.0, 1.0);
-      path = min(path, length(q.xyz / q.w - vPos));
+      T = max(T, exp(-vec3(0.55, 0.2, 0.17) * uClarity * length(q.xyz / q.w - vPos)));
     }
   }
-  vec3 sigma = vec3(0.55, 0.2, 0.17) * uClarity;
-  vec3 T = exp(-sigma * max(path, 0.0));
   // Light scattered back up by the water body: the deep colour, lit by sun and sky.
   vec3 scatter = vec3(0.012, 0.10, 0.13) * (0.35 + 0.65 * max(uSunDir.z, 0.0) * lit);
-  vec3 colour = F * sky + glitter + (1.0 - F) * (1.0 - T) * scatter;
+  vec3 colour = F * vSky + glitter + (1.0 - F) * (1.0 - T) * scatter;
   vec3 transmit = (1.0 - F) * T;
   // Foam: white water, broken into streaks and patches by three slow ripples at odd angles and
   // scales (2.9, 1.9, 1.15 m); the more foam, the more of the pattern is covered. Where a pixel
@@ -280,7 +294,8 @@ void main() {
     c = mix(c, kDepths, k);  // towards the colour of the depths (sky shader)
   }
   c = applyFog(c, vPos);
-  fragColor = vec4(toDisplay(c), 1.0 - uTransparency);
+  // Unlit colours (the pressure scale's waterline) are shown as given, like the legend.
+  fragColor = vec4(uUnlit != 0 ? c : toDisplay(c), 1.0 - uTransparency);
 })";
 
 // Splash droplets: point sprites sized by their diameter and distance, round, fading with age.
