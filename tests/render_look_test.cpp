@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <cstdlib>
 
+#include "bhydro/error.h"
 #include "bhydro/mesh_generators.h"
 #include "bhydro/scene.h"
 #include "bhydro_render/camera.h"
@@ -243,6 +244,19 @@ TEST(RenderLook, ShadowsDarkenTheDeckUnderTheWheelhouse) {
   }
   for (const double y : {-0.2, 0.2})
     EXPECT_NEAR(pixel_luminance(shaded, 2.3, y), pixel_luminance(lit, 2.3, y), 3.0);
+}
+
+TEST(RenderLook, QualityNamesAreStrict) {
+  EXPECT_EQ(parseRenderQuality("low", "--quality"), RenderQuality::kLow);
+  EXPECT_EQ(parseRenderQuality("medium", "--quality"), RenderQuality::kMedium);
+  EXPECT_EQ(parseRenderQuality("high", "--quality"), RenderQuality::kHigh);
+  try {
+    parseRenderQuality("ultra", "--quality");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--quality"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'ultra'"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
