@@ -429,7 +429,6 @@ void SceneRenderer::drawCompartmentWater(Impl& m) {
   m.flood_water.fill(water, [](std::size_t, int) { return linear({0.10f, 0.55f, 0.95f}); });
   glUseProgram(m.solid);
   glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
-  glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 0);
   glUniform1f(glGetUniformLocation(m.solid, "uWetTop"), -1000.0f);
   glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.45f);
   setMatrix(m.solid, "uModel", Eigen::Matrix4f::Identity());
@@ -483,8 +482,6 @@ Image SceneRenderer::render(const Camera& camera) {
   setMatrix(m.solid, "uViewProj", view_proj);
   setShadow(m.solid, m.shadow.get());
   glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
-  // With the scene's depth the water itself absorbs along the view ray: no tint on the solids.
-  glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), m.scene_depth ? 0 : 1);
   glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.0f);
   {
     // Wet band: the splash zone up to about 0.6 of the significant crest height, 4 sqrt(m0) / 2
@@ -525,7 +522,6 @@ Image SceneRenderer::render(const Camera& camera) {
         return linear({c.r / 255.0f, c.g / 255.0f, c.b / 255.0f});
       });
     }
-    glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 0);
   }
   for (std::size_t i = 0; i < bodies.size(); ++i) {
     setMatrix(m.solid, "uModel", poseMatrix(bodies[i]->state().pose));

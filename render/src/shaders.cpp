@@ -262,12 +262,11 @@ void main() {
 // normal's share of sky and of darker sea light: a cheap ambient occlusion for faces turned
 // down) and a little specular. Wet band: below uWetTop (the splash zone round the calm
 // waterline) surfaces are darker and shinier, as wet materials are (Lekner & Dorf 1988).
-// uUnderwaterTint: below calm water the colour fades to the depths' (when the water does not
-// absorb by itself). uUnlit draws colour as is (the pressure view's scale, the waterline).
+// Under water they are not tinted: the water drawn over them absorbs along the view ray.
+// uUnlit draws colour as is (the pressure view's scale, the waterline).
 // uTransparency (0 unless set: opaque) lets the compartment water be drawn see-through.
 const char* const kSolidFragment = COMMON R"(
 uniform int uUnlit;
-uniform int uUnderwaterTint;
 uniform float uTransparency;
 uniform float uWetTop;        // m, top of the wet band; <= -100: none
 in vec3 vPos;
@@ -288,10 +287,6 @@ void main() {
     vec3 h = normalize(uSunDir + v);
     float spec = pow(max(dot(n, h), 0.0), mix(40.0, 120.0, wet)) * mix(0.15, 0.5, wet) * step(1e-4, diffuse);
     c = c * (ambient + 0.95 * kSunColor * diffuse) + kSunColor * spec;
-  }
-  if (uUnderwaterTint != 0 && vPos.z < 0.0) {
-    float k = 1.0 - exp(vPos.z * 0.45);
-    c = mix(c, kDepths, k);  // towards the colour of the depths (sky shader)
   }
   c = applyFog(c, vPos);
   // Unlit colours (the pressure scale's waterline) are shown as given, like the legend.
