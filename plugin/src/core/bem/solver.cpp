@@ -26,6 +26,7 @@
 
 #include "bhydro/bem_green_function.h"
 #include "bhydro/bem_green_function_finite_depth.h"
+#include "bhydro/bem_middle_field_drift.h"
 #include "bhydro/bem_near_field_drift.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
@@ -33,6 +34,7 @@
 #include "bhydro/waves.h"
 #include "bhydro/wetted_surface.h"
 #include "dense_lu.h"
+#include "triangle_rules.h"
 
 namespace bhydro::bem {
 namespace {
@@ -41,21 +43,9 @@ constexpr double kNearRankine = 4.0;   // exact Rankine integrals within this ma
 constexpr double kMidRankine = 10.0;   // 3-point rule within this many, centroid beyond
 constexpr double kNearWave = 4.0;      // 6-point rule for the wave part within this many
 
-// Dunavant (1985) degree-4 rule, 6 points: barycentric (a, b, b) and permutations.
-struct TriPoint {
-  double l0, l1, l2, w;
-};
-constexpr TriPoint kDunavant6[6] = {
-    {0.108103018168070, 0.445948490915965, 0.445948490915965, 0.223381589678011},
-    {0.445948490915965, 0.108103018168070, 0.445948490915965, 0.223381589678011},
-    {0.445948490915965, 0.445948490915965, 0.108103018168070, 0.223381589678011},
-    {0.816847572980459, 0.091576213509771, 0.091576213509771, 0.109951743655322},
-    {0.091576213509771, 0.816847572980459, 0.091576213509771, 0.109951743655322},
-    {0.091576213509771, 0.091576213509771, 0.816847572980459, 0.109951743655322}};
-// Degree-2 rule, 3 interior points (Strang & Fix 1973).
-constexpr TriPoint kTri3[3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6, 1.0 / 3},
-                               {1.0 / 6, 2.0 / 3, 1.0 / 6, 1.0 / 3},
-                               {1.0 / 6, 1.0 / 6, 2.0 / 3, 1.0 / 3}};
+using detail::kDunavant6;
+using detail::kTri3;
+using detail::TriPoint;
 
 inline Vec3 reflect(const Vec3& p) { return Vec3(p.x(), p.y(), -p.z()); }
 // Mirror image in the sea bed z = -h.
@@ -968,13 +958,15 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       if (rao)
         for (std::size_t h = 0; h < nh; ++h) xi[h] = db.rao[h][w];
       // Far-field drift (Maruo's formula with the Kochin function of the depth, docs/theory-bem.md,
-      // sec. 6): the horizontal forces only (the other components are left at zero).
+      // sec. 6) and Newman's yaw moment (sec. 6.1): F_x, F_y and M_z (the others are left at zero).
       {
         if (db.drift_far_field.empty()) db.drift_far_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
         const std::vector<Eigen::Vector2d> f = solver.farFieldDrift(r, xi);
+        const std::vector<double> yaw = farFieldYawDrift(solver, r, xi);
         for (std::size_t h = 0; h < nh; ++h) {
           db.drift_far_field[h][w][0] = f[h].x();
           db.drift_far_field[h][w][1] = f[h].y();
+          db.drift_far_field[h][w][5] = yaw[h];
         }
       }
       // Near-field drift, all six components, same motions (rotation term with the first-order

@@ -1,0 +1,171 @@
+// Middle-field (control-surface) drift and the far-field yaw moment against the far field
+// (bem_middle_field_drift.h, docs/theory-bem.md, secs. 6.1 and 8.3).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "bhydro/bem_middle_field_drift.h"
+#include "bhydro/bem_near_field_drift.h"
+#include "bhydro/error.h"
+#include "bhydro/hydrostatics.h"
+#include "bhydro/mesh_generators.h"
+#include "bhydro/wetted_surface.h"
+
+using namespace bhydro;
+using namespace bhydro::bem;
+
+namespace {
+
+constexpr double kRho = 1025.0, kG = 9.81;
+
+// Motions of the freely floating body (mass and gyration radii, no extra stiffness) at r's
+// frequency: [-w^2 (M + A) - i w B + C] xi = X.
+std::vector<CVec6> floatingMotions(const FrequencyResult& r, const Mat6& mass, const Mat6& stiffness) {
+  const double w = r.omega;
+  const Eigen::Matrix<Complex, 6, 6> Z = (-w * w * (mass + r.added_mass) + stiffness).cast<Complex>() +
+                                         Complex(0.0, -w) * r.damping.cast<Complex>();
+  const Eigen::FullPivLU<Eigen::Matrix<Complex, 6, 6>> lu(Z);
+  std::vector<CVec6> xi;
+  for (std::size_t h = 0; h < r.headings.size(); ++h) xi.push_back(lu.solve(r.froude_krylov[h] + r.diffraction[h]));
+  return xi;
+}
+
+Mat6 massMatrix(double m, double gyration) {
+  Mat6 M = Mat6::Zero();
+  M.diagonal() << m, m, m, m * gyration * gyration, m * gyration * gyration, m * gyration * gyration;
+  return M;
+}
+
+// A freely floating hull: its panel solver (reference point G), its mass matrix (mass of the
+// displaced water, one gyration radius for the three axes) and hydrostatic stiffness.
+struct FloatingBody {
+  BemSolver solver;
+  Mat6 mass, stiffness;
+};
+FloatingBody floatingBody(const TriangleMesh& hull, const Vec3& cg, double gyration) {
+  BemOptions o;
+  o.reference_point = cg;
+  const Hydrostatics hs = computeHydrostatics(hull, cg);
+  return {BemSolver(PanelMesh::fromTriangles(immersedMesh(hull)), o), massMatrix(kRho * hs.volume, gyration),
+          hs.stiffness};
+}
+
+}  // namespace
+
+// The field potential and velocity are one field: the velocity equals the central difference of
+// the potential (checks the Green function's second derivatives), and the diffraction potential
+// off the hull matches the panel value next to it.
+TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
+  BemOptions o;
+  const BemSolver solver(PanelMesh::fromTriangles(immersedMesh(makeSphere(1.0, 10, 24))), o);
+  const double w = std::sqrt(1.2 * kG);
+  const FrequencyResult r = solver.solveFrequency(w, {0.3});
+  Eigen::MatrixXcd phi(Eigen::Index(solver.panels().count()), 2), vn(phi.rows(), 2);
+  phi.col(0) = r.radiation_potential.col(0);
+  vn.col(0) = solver.generalisedNormals().col(0).cast<Complex>();
+  phi.col(1) = r.diffraction_potential.col(0);
+  vn.col(1) = -solver.incidentNormalVelocity(w, 0.3);
+  const Vec3 x(1.3, 0.4, -0.35);
+  const double h = 1e-4;
+  std::vector<Vec3> pts = {x};
+  for (int c = 0; c < 3; ++c) {
+    Vec3 e = Vec3::Zero();
+    e[c] = h;
+    pts.push_back(x + e);
+    pts.push_back(x - e);
+  }
+  const FieldValues f = fieldValues(solver, w, pts, phi, vn);
+  for (int col = 0; col < 2; ++col)
+    for (int c = 0; c < 3; ++c) {
+      const Complex fd = (f.potential(1 + 2 * c, col) - f.potential(2 + 2 * c, col)) / (2.0 * h);
+      const Complex u = f.velocity[std::size_t(col)](0, c);
+      EXPECT_LT(std::abs(fd - u), 1e-5 * (1.0 + std::abs(u))) << col << " " << c << " fd " << fd << " u " << u;
+    }
+  EXPECT_THROW(MiddleFieldDrift(solver, ControlSurfaceDef{0.9, 0.0}), Error);
+}
+
+// Fixed cylinder R = T = 1 at kR = 0.5 (the near field is 12 % off the far field there, the
+// bilge's singular velocity) and the freely floating seed cylinder 1 (G at z = -0.515, gyration
+// 0.74, 320 panels) from kR 0.2 to 2 through its pitch resonance, head and oblique seas: the
+// middle field agrees with the far field, since both use the smooth field away from the hull.
+TEST(bemMiddleFieldDrift, SeedCylinderMatchesFarField) {
+  const FloatingBody body = floatingBody(makeSeedCylinder1(), Vec3(0, 0, -0.515), 0.74);
+  const BemSolver& solver = body.solver;
+  const MiddleFieldDrift mf(solver);
+  const std::vector<double> headings = {0.0, 0.5};
+  const double s = kRho * kG;
+  for (double kr : {0.2, 0.5, 0.8, 1.25, 2.0}) {
+    const FrequencyResult r = solver.solveFrequency(std::sqrt(kr * kG), headings);
+    const std::vector<CVec6> fixed(headings.size(), CVec6::Zero());
+    const std::vector<CVec6> xi = floatingMotions(r, body.mass, body.stiffness);
+    const std::vector<Eigen::Vector2d> far_fixed = solver.farFieldDrift(r, fixed), far = solver.farFieldDrift(r, xi);
+    const std::vector<Vec3> mid_fixed = mf.drift(r, fixed), mid = mf.drift(r, xi);
+    for (std::size_t h = 0; h < headings.size(); ++h) {
+      const double scale_fixed = far_fixed[h].norm();
+      const double err_fixed = (mid_fixed[h].head<2>() - far_fixed[h]).norm() / scale_fixed;
+      // The floating body hardly drifts in long waves: relative to the fixed body's drift there.
+      const double scale = std::max(far[h].norm(), scale_fixed);
+      const double err = (mid[h].head<2>() - far[h]).norm() / scale;
+      std::cout << "cylinder 1 beta " << headings[h] << " kR " << kr << " |pitch| " << std::abs(xi[h][4])
+                << ": fixed far " << far_fixed[h].x() / s << " mid " << mid_fixed[h].x() / s << " ("
+                << 100 * err_fixed << " %); floating far " << far[h].x() / s << " mid " << mid[h].x() / s << " ("
+                << 100 * err << " %) rho g A^2 R\n";
+      EXPECT_LT(err_fixed, 0.03) << "fixed kR " << kr;
+      EXPECT_LT(err, 0.03) << "floating kR " << kr;
+    }
+  }
+}
+
+// Yaw: a box barge (L 2, B 1, T 0.5) turned 0.5 rad in yaw about the vertical through G, in waves
+// from 0.7 rad: no symmetry, so M_z != 0. The middle-field M_z against Newman's far-field M_z,
+// fixed and floating.
+TEST(bemMiddleFieldDrift, YawMomentOfAnAsymmetricBody) {
+  TriangleMesh hull = makeBox(2.0, 1.0, 0.5, 0.3, 12, 6, 4);
+  const double a = 0.5, ca = std::cos(a), sa = std::sin(a);
+  for (Vec3& v : hull.vertices) v = Vec3(ca * v.x() - sa * v.y(), sa * v.x() + ca * v.y(), v.z());
+  const FloatingBody body = floatingBody(hull, Vec3(0.0, 0.0, -0.1), 0.5);
+  const BemSolver& solver = body.solver;
+  const MiddleFieldDrift mf(solver);
+  const std::vector<double> headings = {0.7};
+  for (double kl : {0.6, 1.0}) {  // K times the half length
+    const FrequencyResult r = solver.solveFrequency(std::sqrt(kl * kG), headings);
+    for (bool floating : {false, true}) {
+      const std::vector<CVec6> xi = floating ? floatingMotions(r, body.mass, body.stiffness) : std::vector<CVec6>(1, CVec6::Zero());
+      const double far_mz = farFieldYawDrift(solver, r, xi)[0];
+      const Eigen::Vector2d far_f = solver.farFieldDrift(r, xi)[0];
+      const Vec3 mid = mf.drift(r, xi)[0];
+      std::cout << (floating ? "floating" : "fixed") << " box KL/2 " << kl << ": far (" << far_f.transpose() << ", "
+                << far_mz << "), middle " << mid.transpose() << " N m per m^2\n";
+      EXPECT_GT(std::abs(far_mz), 0.05 * far_f.norm()) << "the moment is not negligible";
+      EXPECT_LT(std::abs(mid.z() - far_mz), 0.03 * std::abs(far_mz)) << kl << " floating " << floating;
+      EXPECT_LT((mid.head<2>() - far_f).norm(), 0.03 * far_f.norm()) << kl << " floating " << floating;
+    }
+  }
+}
+
+// Grading towards the bilge (CylinderSpec::grading) at the same panel count: the near-field drift
+// of the fixed cylinder R = T = 1 at kR = 0.5, where the bilge's singular velocity spoils it, comes
+// closer to the far field (and to the middle field, which does not need it).
+TEST(bemMiddleFieldDrift, GradedCylinderImprovesTheNearField) {
+  double err[2] = {0.0, 0.0};
+  for (int graded = 0; graded < 2; ++graded) {
+    CylinderSpec spec;
+    spec.circumferential = 32;
+    spec.side_submerged = 8;
+    spec.bottom_rings = 6;
+    spec.grading = graded ? 1.0 : 0.0;
+    BemOptions o;
+    o.reference_point = Vec3(0, 0, -0.515);
+    const BemSolver solver(PanelMesh::fromTriangles(immersedMesh(makeVerticalCylinder(spec))), o);
+    const NearFieldDrift nf(solver);
+    const FrequencyResult r = solver.solveFrequency(std::sqrt(0.5 * kG), {0.0});
+    const PanelVelocities v = panelVelocities(solver, nf.gradient(), r);
+    const double near = nf.drift(r, v, 0, CVec6::Zero()).total()[0];
+    const double far = solver.farFieldDrift(r, {CVec6::Zero()})[0].x();
+    err[graded] = std::abs(near - far) / std::abs(far);
+    std::cout << (graded ? "graded" : "uniform") << " cylinder, " << solver.panels().count() << " panels, kR 0.5: near "
+              << near / (kRho * kG) << ", far " << far / (kRho * kG) << " rho g A^2 R (" << 100 * err[graded] << " %)\n";
+  }
+  EXPECT_LT(err[1], 0.7 * err[0]);
+}
