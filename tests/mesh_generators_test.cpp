@@ -98,3 +98,67 @@ TEST(FerryHullTest, RejectsImpossibleParameters) {
 
 }  // namespace
 }  // namespace bhydro
+
+namespace bhydro {
+namespace {
+
+// Distinct values of one coordinate of a mesh's vertices (within 1e-12), sorted.
+std::vector<double> distinct(const TriangleMesh& m, int axis) {
+  std::vector<double> v;
+  for (const Vec3& p : m.vertices) v.push_back(p[axis]);
+  std::sort(v.begin(), v.end());
+  v.erase(std::unique(v.begin(), v.end(), [](double a, double b) { return std::abs(a - b) < 1e-12; }), v.end());
+  return v;
+}
+
+// grading = 1: cosine spacing of the cylinder's wetted side rows, z_j = -T + T (1 - cos(pi j/n))/2,
+// so the row at the bilge is T (1 - cos(pi/n))/2 high (0.0955 T for n = 5 against 0.2 T), the
+// keel's rings r_m = R sin(pi m / 2 M) (outer ring R (1 - cos(pi / 2M)) wide); closed and outward,
+// the same panel count.
+TEST(GradedGenerators, CylinderRowsFollowTheCosineSpacing) {
+  CylinderSpec s;
+  s.side_submerged = 5;
+  s.bottom_rings = 4;
+  const std::size_t uniform_count = makeVerticalCylinder(s).triangles.size();
+  s.grading = 1.0;
+  TriangleMesh hull = makeVerticalCylinder(s);
+  EXPECT_EQ(hull.triangles.size(), uniform_count);
+  MeshValidationOptions strict;
+  strict.require_closed = true;
+  const MeshReport report = validateMesh(hull, strict);
+  EXPECT_TRUE(report.closed);
+  EXPECT_FALSE(report.flipped);
+  const std::vector<double> z = distinct(hull, 2);
+  ASSERT_GE(z.size(), 7u);
+  for (int j = 0; j <= 5; ++j) EXPECT_NEAR(z[std::size_t(j)], -1.0 + 0.5 * (1.0 - std::cos(kPi * j / 5.0)), 1e-12) << j;
+  // Radii of the keel's vertices.
+  std::vector<double> r;
+  for (const Vec3& p : hull.vertices)
+    if (std::abs(p.z() + 1.0) < 1e-12) r.push_back(std::hypot(p.x(), p.y()));
+  std::sort(r.begin(), r.end());
+  r.erase(std::unique(r.begin(), r.end(), [](double a, double b) { return std::abs(a - b) < 1e-9; }), r.end());
+  ASSERT_EQ(r.size(), 5u);
+  for (int m = 0; m <= 4; ++m) EXPECT_NEAR(r[std::size_t(m)], std::sin(kPi * m / 8.0), 1e-9) << m;
+  s.grading = 1.5;
+  EXPECT_THROW(makeVerticalCylinder(s), Error);
+}
+
+// The graded box keeps its extents and faces (the nodes move along them), is symmetric about
+// x = 0 and y = 0 (the node positions are), and half grading lies between uniform and cosine.
+TEST(GradedGenerators, BoxFacesGradedTowardsTheirEdges) {
+  TriangleMesh box = makeBox(2.0, 1.0, 0.5, 0.3, 6, 4, 4, 0.5);
+  MeshValidationOptions strict;
+  strict.require_closed = true;
+  EXPECT_TRUE(validateMesh(box, strict).closed);
+  const std::vector<double> x = distinct(box, 0);
+  ASSERT_EQ(x.size(), 7u);
+  for (int i = 0; i <= 6; ++i) {
+    const double s = i / 6.0;
+    EXPECT_NEAR(x[std::size_t(i)], -1.0 + 2.0 * (0.5 * s + 0.25 * (1.0 - std::cos(kPi * s))), 1e-12) << i;
+    EXPECT_NEAR(x[std::size_t(i)], -x[std::size_t(6 - i)], 1e-12);
+  }
+  EXPECT_THROW(makeBox(2.0, 1.0, 0.5, 0.3, 6, 4, 4, -0.1), Error);
+}
+
+}  // namespace
+}  // namespace bhydro

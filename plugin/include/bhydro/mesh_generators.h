@@ -17,6 +17,10 @@ struct CylinderSpec {
   int side_above = 2;            // panel rows on the side above z = 0
   int bottom_rings = 5;          // rings on the keel disc (the centre ring is triangles)
   int deck_rings = 2;            // rings on the deck disc
+  // Node spacing graded towards the sharp edges, 0 (uniform) to 1 (cosine spacing): the wetted
+  // side's rows towards the bilge and the waterline, the keel's rings towards the bilge
+  // (docs/scene-format.md, "grading").
+  double grading = 0.0;
 };
 TriangleMesh makeVerticalCylinder(const CylinderSpec& spec);
 
@@ -48,8 +52,10 @@ TriangleMesh makeSeedCylinder2(double freeboard = 2.0);
 TriangleMesh makeSphere(double radius, int n_lat = 16, int n_lon = 32, const Vec3& center = Vec3::Zero());
 
 // Rectangular box barge: length along x, beam along y, keel at z = -draft, deck at +freeboard.
+// grading 0 (uniform) to 1 (cosine spacing) grades every face's panels towards its edges (the
+// keel corners, bilges, stem and stern edges and the waterline).
 TriangleMesh makeBox(double length, double beam, double draft, double freeboard, int nx = 10,
-                     int ny = 6, int nz = 4);
+                     int ny = 6, int nz = 4, double grading = 0.0);
 
 // Wigley hull y = (B/2) (1 - (2x/L)^2) (1 - (z/T)^2) for -T <= z <= 0, continued vertically
 // up to the freeboard, closed by a flat deck.

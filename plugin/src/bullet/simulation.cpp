@@ -48,11 +48,11 @@ int iparam(const MeshSourceDef& m, const char* name, int fallback) {
 const std::map<std::string, std::set<std::string>>& generatorParameters() {
   static const std::map<std::string, std::set<std::string>> known = {
       {"cylinder", {"radius", "draft", "freeboard", "circumferential", "side_submerged", "side_above", "bottom_rings",
-                    "deck_rings"}},
+                    "deck_rings", "grading"}},
       {"seed_cylinder_1", {"freeboard"}},
       {"seed_cylinder_2", {"freeboard"}},
       {"sphere", {"radius", "n_lat", "n_lon"}},
-      {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz"}},
+      {"box", {"length", "beam", "draft", "freeboard", "nx", "ny", "nz", "grading"}},
       {"wigley", {"length", "beam", "draft", "freeboard", "nx", "nz"}},
       {"annulus", {"inner_radius", "outer_radius", "draft", "freeboard", "circumferential", "side_submerged",
                    "side_above", "radial"}},
@@ -86,6 +86,11 @@ void checkGeneratorParameters(const MeshSourceDef& m) {
     }
     std::ostringstream v;
     v << value;
+    if (key == "grading") {  // a fraction: 0 uniform spacing, 1 cosine spacing
+      if (!(value >= 0.0 && value <= 1.0))
+        throw Error("generator '" + m.generator + "': grading must be in [0, 1], got " + v.str());
+      continue;
+    }
     if (!(value > 0.0) || !std::isfinite(value))
       throw Error("generator '" + m.generator + "': " + key + " must be positive and finite, got " + v.str());
     if (lengths.count(key)) {
@@ -176,6 +181,7 @@ TriangleMesh buildUntransformedMesh(const MeshSourceDef& m) {
     s.side_above = iparam(m, "side_above", s.side_above);
     s.bottom_rings = iparam(m, "bottom_rings", s.bottom_rings);
     s.deck_rings = iparam(m, "deck_rings", s.deck_rings);
+    s.grading = param(m, "grading", s.grading);
     return makeVerticalCylinder(s);
   }
   if (m.generator == "annulus") {
@@ -194,7 +200,7 @@ TriangleMesh buildUntransformedMesh(const MeshSourceDef& m) {
     return makeSphere(param(m, "radius", 1.0), iparam(m, "n_lat", 16), iparam(m, "n_lon", 32));
   if (m.generator == "box")
     return makeBox(param(m, "length", 1.0), param(m, "beam", 1.0), param(m, "draft", 0.5), param(m, "freeboard", 0.5),
-                   iparam(m, "nx", 8), iparam(m, "ny", 6), iparam(m, "nz", 4));
+                   iparam(m, "nx", 8), iparam(m, "ny", 6), iparam(m, "nz", 4), param(m, "grading", 0.0));
   if (m.generator == "wigley")
     return makeWigleyHull(param(m, "length", 10.0), param(m, "beam", 1.0), param(m, "draft", 0.625),
                           param(m, "freeboard", 0.5), iparam(m, "nx", 24), iparam(m, "nz", 8));

@@ -53,17 +53,9 @@ struct SoupBuilder {
       triangle(b, c, d);
     }
   }
-  // Planar grid origin + s u + t v, s, t in [0, 1], normal along u x v.
-  void grid(const Vec3& origin, const Vec3& u, const Vec3& v, int nu, int nv) {
-    for (int i = 0; i < nu; ++i)
-      for (int j = 0; j < nv; ++j) {
-        const Vec3 p = origin + u * (double(i) / nu) + v * (double(j) / nv);
-        const Vec3 q = origin + u * (double(i + 1) / nu) + v * (double(j) / nv);
-        const Vec3 r = origin + u * (double(i + 1) / nu) + v * (double(j + 1) / nv);
-        const Vec3 s = origin + u * (double(i) / nu) + v * (double(j + 1) / nv);
-        quad(p, q, r, s);
-      }
-  }
+  // Planar grid origin + s u + t v, s, t in [0, 1], normal along u x v; node spacing graded
+  // towards the four edges by `grading` (gradedBothEnds below; 0: uniform).
+  void grid(const Vec3& origin, const Vec3& u, const Vec3& v, int nu, int nv, double grading = 0.0);
   TriangleMesh finish(const std::string& name) {
     mesh.name = name;
     MeshValidationOptions options;
@@ -74,14 +66,32 @@ struct SoupBuilder {
   }
 };
 
+// Panel nodes graded towards sharp edges: the node at s in [0, 1] of a row of panels (s = i / n)
+// moves to a blend of uniform and cosine (Chebyshev-Lobatto) spacing,
+//   both ends:  (1 - g) s + g (1 - cos(pi s)) / 2,    towards s = 1:  (1 - g) s + g sin(pi s / 2),
+// g = 0 uniform, g = 1 the full cosine spacing, whose end panels are about pi^2 / (4 n^2) (both
+// ends) or pi^2 / (8 n^2) (one end) of the length instead of 1 / n: they resolve the singular
+// velocity at a right-angled edge (phi ~ r^(2/3); docs/theory-bem.md, sec. 8.2).
+double gradedBothEnds(double s, double g) { return (1.0 - g) * s + g * 0.5 * (1.0 - std::cos(kPi * s)); }
+double gradedTowardsEnd(double s, double g) { return (1.0 - g) * s + g * std::sin(0.5 * kPi * s); }
+
+void SoupBuilder::grid(const Vec3& origin, const Vec3& u, const Vec3& v, int nu, int nv, double grading) {
+  auto at = [&](int i, int j) {
+    return origin + u * gradedBothEnds(double(i) / nu, grading) + v * gradedBothEnds(double(j) / nv, grading);
+  };
+  for (int i = 0; i < nu; ++i)
+    for (int j = 0; j < nv; ++j) quad(at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1));
+}
+
 void require(bool ok, const std::string& what) {
   if (!ok) throw Error("mesh generator: " + what);
 }
 
-// Disc of radius R at height z split into `rings` rings and `n` sectors; normal +z or -z.
-void disc(SoupBuilder& b, double R, double z, int n, int rings, bool up) {
+// Disc of radius R at height z split into `rings` rings and `n` sectors; normal +z or -z; ring
+// radii graded towards the rim by `grading` (gradedTowardsEnd; 0: uniform).
+void disc(SoupBuilder& b, double R, double z, int n, int rings, bool up, double grading = 0.0) {
   auto point = [&](int ring, int i) {
-    const double r = R * ring / rings;
+    const double r = R * gradedTowardsEnd(double(ring) / rings, grading);
     const double phi = 2.0 * kPi * i / n;
     return Vec3(r * std::cos(phi), r * std::sin(phi), z);
   };
@@ -103,6 +113,7 @@ TriangleMesh makeVerticalCylinder(const CylinderSpec& s) {
   require(s.circumferential >= 3 && s.side_submerged >= 1 && s.side_above >= 1 && s.bottom_rings >= 1 &&
               s.deck_rings >= 1,
           "cylinder panel counts must be at least 3 around and 1 otherwise");
+  require(s.grading >= 0.0 && s.grading <= 1.0, "cylinder grading must be in [0, 1], got " + std::to_string(s.grading));
   SoupBuilder b;
   const int n = s.circumferential;
   auto side = [&](int i, double z) {
@@ -111,12 +122,14 @@ TriangleMesh makeVerticalCylinder(const CylinderSpec& s) {
   };
   // Side rows with a row boundary exactly on the calm waterline.
   std::vector<double> zs;
-  for (int j = 0; j <= s.side_submerged; ++j) zs.push_back(-s.draft + s.draft * j / s.side_submerged);
+  // The wetted side graded towards the bilge and the waterline, the keel's rings towards the bilge.
+  for (int j = 0; j <= s.side_submerged; ++j)
+    zs.push_back(-s.draft + s.draft * gradedBothEnds(double(j) / s.side_submerged, s.grading));
   for (int j = 1; j <= s.side_above; ++j) zs.push_back(s.freeboard * j / s.side_above);
   for (int i = 0; i < n; ++i)
     for (std::size_t j = 0; j + 1 < zs.size(); ++j)
       b.quad(side(i, zs[j]), side(i + 1, zs[j]), side(i + 1, zs[j + 1]), side(i, zs[j + 1]));
-  disc(b, s.radius, -s.draft, n, s.bottom_rings, false);
+  disc(b, s.radius, -s.draft, n, s.bottom_rings, false, s.grading);
   disc(b, s.radius, s.freeboard, n, s.deck_rings, true);
   std::ostringstream name;
   name << "cylinder R=" << s.radius << " T=" << s.draft << " F=" << s.freeboard;
@@ -216,23 +229,25 @@ TriangleMesh makeSphere(double radius, int n_lat, int n_lon, const Vec3& center)
   return b.finish(name.str());
 }
 
-TriangleMesh makeBox(double L, double B, double T, double F, int nx, int ny, int nz) {
+TriangleMesh makeBox(double L, double B, double T, double F, int nx, int ny, int nz, double grading) {
   require(L > 0 && B > 0 && T > 0 && F > 0, "box length, beam, draft and freeboard must be positive");
   require(nx >= 1 && ny >= 1 && nz >= 1, "box panel counts must be >= 1");
+  require(grading >= 0.0 && grading <= 1.0, "box grading must be in [0, 1], got " + std::to_string(grading));
+  const double g = grading;
   SoupBuilder b;
   const Vec3 ex(L, 0, 0), ey(0, B, 0), ezb(0, 0, T), eza(0, 0, F);
   const int nza = std::max(1, nz / 2);
   const Vec3 o(-L / 2, -B / 2, -T);
-  b.grid(o, ey, ex, ny, nx);                        // keel, -z
-  b.grid(o + ezb + eza, ex, ey, nx, ny);            // deck, +z
+  b.grid(o, ey, ex, ny, nx, g);                     // keel, -z
+  b.grid(o + ezb + eza, ex, ey, nx, ny, g);         // deck, +z
   for (int part = 0; part < 2; ++part) {            // below and above the waterline
     const Vec3 base = part == 0 ? o : o + ezb;
     const Vec3 ez = part == 0 ? ezb : eza;
     const int m = part == 0 ? nz : nza;
-    b.grid(base, ex, ez, nx, m);                    // y = -B/2, -y
-    b.grid(base + ey, ez, ex, m, nx);               // y = +B/2, +y
-    b.grid(base, ez, ey, m, ny);                    // x = -L/2, -x
-    b.grid(base + ex, ey, ez, ny, m);               // x = +L/2, +x
+    b.grid(base, ex, ez, nx, m, g);                 // y = -B/2, -y
+    b.grid(base + ey, ez, ex, m, nx, g);            // y = +B/2, +y
+    b.grid(base, ez, ey, m, ny, g);                 // x = -L/2, -x
+    b.grid(base + ex, ey, ez, ny, m, g);            // x = +L/2, +x
   }
   std::ostringstream name;
   name << "box L=" << L << " B=" << B << " T=" << T;
