@@ -8,6 +8,7 @@
 #include <map>
 #include <sstream>
 
+#include "bhydro/bem_middle_field_drift.h"
 #include "bhydro/bem_near_field_drift.h"
 #include "bhydro/bem_panel_velocities.h"
 #include "bhydro/bem_solver.h"
@@ -313,6 +314,21 @@ Figure cylinder1Responses(const Options& o) {
     }
     p6.curves.push_back(ff);
     if (!nf.x.empty()) p6.curves.push_back(nf);
+    // Middle field (control surface, docs/theory-bem.md, sec. 8.3) at the database's motions; no
+    // lid needed below kR 1.4 (the first irregular frequency is near kR = 2.45).
+    if (!p.db.rao.empty()) {
+      bem::BemOptions mo;
+      mo.reference_point = kCylinder1.cg();
+      const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(kCylinder1.mesh())), mo);
+      const bem::MiddleFieldDrift middle(solver);
+      Curve mf{"frequency domain, middle field", {}, {}, ":"};
+      for (std::size_t i = 0; i < ff.x.size(); ++i) {
+        const bem::FrequencyResult r = solver.solveFrequency(p.db.omega[i], {0.0});
+        mf.x.push_back(ff.x[i]);
+        mf.y.push_back(middle.drift(r, {p.db.rao[0][i]})[0].x() / (kDefaultDensity * kDefaultGravity * kCylinder1.radius));
+      }
+      p6.curves.push_back(mf);
+    }
   }
   f.panels.push_back(p6);
   f.checks.push_back({"first-order surge, heave, pitch: worst relative difference away from resonances", worst_off, 0.03});
