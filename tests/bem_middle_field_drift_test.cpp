@@ -85,6 +85,9 @@ TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
   EXPECT_THROW(MiddleFieldDrift(solver, ControlSurfaceDef{0.9, 0.0}), Error);
 }
 
+// Measured |F_mid - F_far| / |F_far|: fixed 0.004, 0.026, 0.066, 0.13, 0.36 % at kR 0.2, 0.5, 0.8,
+// 1.25, 2 (head seas; 0.003 to 0.39 % at 0.5 rad); floating 0.0002 (of the fixed drift), 0.018,
+// 0.017, 0.12, 0.40 % (pitch RAO 1.5 rad/m at kR = 0.5, the resonance).
 // Fixed cylinder R = T = 1 at kR = 0.5 (the near field is 12 % off the far field there, the
 // bilge's singular velocity) and the freely floating seed cylinder 1 (G at z = -0.515, gyration
 // 0.74, 320 panels) from kR 0.2 to 2 through its pitch resonance, head and oblique seas: the
@@ -100,7 +103,8 @@ TEST(bemMiddleFieldDrift, SeedCylinderMatchesFarField) {
     const std::vector<CVec6> fixed(headings.size(), CVec6::Zero());
     const std::vector<CVec6> xi = floatingMotions(r, body.mass, body.stiffness);
     const std::vector<Eigen::Vector2d> far_fixed = solver.farFieldDrift(r, fixed), far = solver.farFieldDrift(r, xi);
-    const std::vector<Vec3> mid_fixed = mf.drift(r, fixed), mid = mf.drift(r, xi);
+    const MiddleFieldDrift::Field field = mf.field(r);
+    const std::vector<Vec3> mid_fixed = mf.drift(field, fixed), mid = mf.drift(field, xi);
     for (std::size_t h = 0; h < headings.size(); ++h) {
       const double scale_fixed = far_fixed[h].norm();
       const double err_fixed = (mid_fixed[h].head<2>() - far_fixed[h]).norm() / scale_fixed;
@@ -119,7 +123,9 @@ TEST(bemMiddleFieldDrift, SeedCylinderMatchesFarField) {
 
 // Yaw: a box barge (L 2, B 1, T 0.5) turned 0.5 rad in yaw about the vertical through G, in waves
 // from 0.7 rad: no symmetry, so M_z != 0. The middle-field M_z against Newman's far-field M_z,
-// fixed and floating.
+// fixed and floating. Measured M_z: fixed -368.3 against -368.6 (0.09 %) and -506.7 against
+// -507.8 N m/m^2 (0.22 %) at KL/2 = 0.6 and 1; floating 152.28 against 152.50 (0.15 %) and 539.3
+// against 539.6 (0.04 %); forces within 0.4 % (floating KL/2 = 0.6, a drift of 8 N/m^2).
 TEST(bemMiddleFieldDrift, YawMomentOfAnAsymmetricBody) {
   TriangleMesh hull = makeBox(2.0, 1.0, 0.5, 0.3, 12, 6, 4);
   const double a = 0.5, ca = std::cos(a), sa = std::sin(a);
@@ -130,11 +136,12 @@ TEST(bemMiddleFieldDrift, YawMomentOfAnAsymmetricBody) {
   const std::vector<double> headings = {0.7};
   for (double kl : {0.6, 1.0}) {  // K times the half length
     const FrequencyResult r = solver.solveFrequency(std::sqrt(kl * kG), headings);
+    const MiddleFieldDrift::Field field = mf.field(r);
     for (bool floating : {false, true}) {
       const std::vector<CVec6> xi = floating ? floatingMotions(r, body.mass, body.stiffness) : std::vector<CVec6>(1, CVec6::Zero());
       const double far_mz = farFieldYawDrift(solver, r, xi)[0];
       const Eigen::Vector2d far_f = solver.farFieldDrift(r, xi)[0];
-      const Vec3 mid = mf.drift(r, xi)[0];
+      const Vec3 mid = mf.drift(field, xi)[0];
       std::cout << (floating ? "floating" : "fixed") << " box KL/2 " << kl << ": far (" << far_f.transpose() << ", "
                 << far_mz << "), middle " << mid.transpose() << " N m per m^2\n";
       EXPECT_GT(std::abs(far_mz), 0.05 * far_f.norm()) << "the moment is not negligible";
@@ -146,7 +153,8 @@ TEST(bemMiddleFieldDrift, YawMomentOfAnAsymmetricBody) {
 
 // Grading towards the bilge (CylinderSpec::grading) at the same panel count: the near-field drift
 // of the fixed cylinder R = T = 1 at kR = 0.5, where the bilge's singular velocity spoils it, comes
-// closer to the far field (and to the middle field, which does not need it).
+// closer to the far field (and to the middle field, which does not need it). Measured (32 around,
+// 8 side rows, 6 keel rings, 864 wetted panels): 14.8 % uniform, 9.7 % with grading = 1.
 TEST(bemMiddleFieldDrift, GradedCylinderImprovesTheNearField) {
   double err[2] = {0.0, 0.0};
   for (int graded = 0; graded < 2; ++graded) {
@@ -168,4 +176,25 @@ TEST(bemMiddleFieldDrift, GradedCylinderImprovesTheNearField) {
               << near / (kRho * kG) << ", far " << far / (kRho * kG) << " rho g A^2 R (" << 100 * err[graded] << " %)\n";
   }
   EXPECT_LT(err[1], 0.7 * err[0]);
+}
+
+// The momentum flux through any closed surface around the body is the same: control cylinders of
+// radius 1.25 and 2.5 (depths 1.25 and 2.5) about the fixed and the floating seed cylinder 1 at
+// kR = 1 give the same drift and yaw moment. Measured: 0.015 % (fixed) and 0.06 % (floating)
+// apart. The yaw moment about the axis would vanish for a circular cylinder; the 32-sided polygon
+// in a sea from 0.4 rad (off its symmetry planes) leaves 1.2e-3 |F| R (fixed) and 0.75e-3 (floating).
+TEST(bemMiddleFieldDrift, IndependentOfTheControlSurface) {
+  const FloatingBody body = floatingBody(makeSeedCylinder1(), Vec3(0, 0, -0.515), 0.74);
+  const FrequencyResult r = body.solver.solveFrequency(std::sqrt(1.0 * kG), {0.4});
+  const std::vector<CVec6> xi = floatingMotions(r, body.mass, body.stiffness);
+  ControlSurfaceDef tight{1.25, 1.25}, wide{2.5, 2.5};
+  const MiddleFieldDrift a(body.solver, tight), b(body.solver, wide);
+  const MiddleFieldDrift::Field fa = a.field(r), fb = b.field(r);
+  for (const auto& motion : {std::vector<CVec6>{CVec6::Zero()}, xi}) {
+    const Vec3 da = a.drift(fa, motion)[0], db = b.drift(fb, motion)[0];
+    std::cout << "R_c 1.25: " << da.transpose() << "; R_c 2.5: " << db.transpose() << " N per m^2\n";
+    EXPECT_LT((da - db).head<2>().norm(), 0.005 * db.head<2>().norm());
+    EXPECT_LT(std::abs(da.z()), 2e-3 * db.head<2>().norm());  // R = 1 m
+    EXPECT_LT(std::abs(db.z()), 2e-3 * db.head<2>().norm());
+  }
 }

@@ -53,9 +53,19 @@ class MiddleFieldDrift {
   MiddleFieldDrift(const BemSolver& solver, const ControlSurfaceDef& def = {});
   double radius() const { return radius_; }
   double depth() const { return depth_; }
+  // The velocities and potentials of r's problems (6 radiation modes, then the diffraction of
+  // each heading) at the control surface's points: the costly step (about 2000 N kernel
+  // evaluations), shared by any number of motion sets.
+  struct Field {
+    double omega = 0.0;
+    std::vector<double> headings;
+    FieldValues values;
+  };
+  Field field(const FrequencyResult& r) const;
   // (F_x, F_y, M_z) for each heading of r, xi[h] the motion amplitudes per unit wave amplitude
   // (zero for a fixed body).
-  std::vector<Vec3> drift(const FrequencyResult& r, const std::vector<CVec6>& xi) const;
+  std::vector<Vec3> drift(const Field& field, const std::vector<CVec6>& xi) const;
+  std::vector<Vec3> drift(const FrequencyResult& r, const std::vector<CVec6>& xi) const { return drift(field(r), xi); }
 
  private:
   const BemSolver* solver_;

@@ -199,13 +199,9 @@ MiddleFieldDrift::MiddleFieldDrift(const BemSolver& solver, const ControlSurface
   }
 }
 
-std::vector<Vec3> MiddleFieldDrift::drift(const FrequencyResult& r, const std::vector<CVec6>& xi) const {
-  const std::size_t nh = r.headings.size();
-  if (xi.size() != nh) throw Error("bem: middle-field drift: one motion vector per heading is needed");
-  const BemOptions& o = solver_->options();
-  const double w = r.omega, K = w * w / o.gravity, rho = o.density, g = o.gravity;
-  const Vec3 ref = o.reference_point;
-  const std::size_t n = solver_->panels().count();
+MiddleFieldDrift::Field MiddleFieldDrift::field(const FrequencyResult& r) const {
+  const std::size_t nh = r.headings.size(), n = solver_->panels().count();
+  const double w = r.omega;
   // Columns: the 6 radiation modes (per unit velocity) and the diffraction of each heading.
   Eigen::MatrixXcd phi(Eigen::Index(n), Eigen::Index(6 + nh)), vn(Eigen::Index(n), Eigen::Index(6 + nh));
   phi.leftCols(6) = r.radiation_potential;
@@ -214,7 +210,16 @@ std::vector<Vec3> MiddleFieldDrift::drift(const FrequencyResult& r, const std::v
     phi.col(Eigen::Index(6 + h)) = r.diffraction_potential.col(Eigen::Index(h));
     vn.col(Eigen::Index(6 + h)) = -solver_->incidentNormalVelocity(w, r.headings[h]);
   }
-  const FieldValues f = fieldValues(*solver_, w, points_, phi, vn);
+  return {w, r.headings, fieldValues(*solver_, w, points_, phi, vn)};
+}
+
+std::vector<Vec3> MiddleFieldDrift::drift(const Field& field, const std::vector<CVec6>& xi) const {
+  const std::size_t nh = field.headings.size();
+  if (xi.size() != nh) throw Error("bem: middle-field drift: one motion vector per heading is needed");
+  const BemOptions& o = solver_->options();
+  const double w = field.omega, K = w * w / o.gravity, rho = o.density, g = o.gravity;
+  const Vec3 ref = o.reference_point;
+  const FieldValues& f = field.values;
   std::vector<Vec3> out(nh, Vec3::Zero());
   for (std::size_t h = 0; h < nh; ++h) {
     // Disturbance: diffraction plus radiation at the body velocities u = -i w xi.
@@ -231,7 +236,7 @@ std::vector<Vec3> MiddleFieldDrift::drift(const FrequencyResult& r, const std::v
       const Vec3& nn = normals_[p];
       Complex phi_i;
       CVec3 u_i;
-      incident(x, w, K, g, r.headings[h], phi_i, u_i);
+      incident(x, w, K, g, field.headings[h], phi_i, u_i);
       const CVec3 u_d = vel.row(Eigen::Index(p)).transpose();
       const double rx = x.x() - ref.x(), ry = x.y() - ref.y();
       const double r_cross_n = rx * nn.y() - ry * nn.x();
