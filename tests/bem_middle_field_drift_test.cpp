@@ -7,6 +7,7 @@
 
 #include "bhydro/bem_middle_field_drift.h"
 #include "bhydro/bem_near_field_drift.h"
+#include "bhydro/database_io.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
 #include "bhydro/mesh_generators.h"
@@ -197,4 +198,34 @@ TEST(bemMiddleFieldDrift, IndependentOfTheControlSurface) {
     EXPECT_LT(std::abs(da.z()), 2e-3 * db.head<2>().norm());  // R = 1 m
     EXPECT_LT(std::abs(db.z()), 2e-3 * db.head<2>().norm());
   }
+}
+
+// solveHydroDatabase with BemOptions::middle_field fills drift_middle_field (F_x, F_y, M_z) beside
+// the near and far fields, and the JSON and BEMIO (h5) files keep it; finite depth is refused.
+TEST(bemMiddleFieldDrift, DatabaseHoldsTheMiddleField) {
+  BemOptions o;
+  o.omega = {std::sqrt(1.0 * kG)};
+  o.heading = {0.0, 0.6};
+  o.compute_limits = false;
+  o.middle_field = true;
+  const HydroDatabase db = solveHydroDatabase(makeSphere(1.0, 8, 20), o);
+  ASSERT_EQ(db.drift_middle_field.size(), 2u);
+  for (std::size_t h = 0; h < 2; ++h) {
+    const Vec6& mid = db.drift_middle_field[h][0];
+    const Vec6& far = db.drift_far_field[h][0];
+    EXPECT_LT((mid.head<2>() - far.head<2>()).norm(), 0.03 * far.head<2>().norm()) << h;
+    EXPECT_EQ(mid[2], 0.0);
+  }
+  for (const std::string ext : {".json", ".h5"}) {
+    const std::string path = ::testing::TempDir() + "middle_field_db" + ext;
+    saveDatabase(db, path);
+    const HydroDatabase back = loadDatabase(path);
+    ASSERT_EQ(back.drift_middle_field.size(), 2u) << ext;
+    for (std::size_t h = 0; h < 2; ++h)
+      EXPECT_LT((back.drift_middle_field[h][0] - db.drift_middle_field[h][0]).norm(),
+                1e-9 * db.drift_middle_field[h][0].norm())
+          << ext;
+  }
+  o.depth = 5.0;
+  EXPECT_THROW(validateBemOptions(o), Error);
 }

@@ -24,6 +24,8 @@ void packFrequency(const HydroDatabase& db, std::size_t w, std::vector<double>& 
     if (!db.rao.empty()) complex6(db.rao[h][w]);
     if (!db.drift_near_field.empty()) v.insert(v.end(), db.drift_near_field[h][w].data(), db.drift_near_field[h][w].data() + 6);
     if (!db.drift_far_field.empty()) v.insert(v.end(), db.drift_far_field[h][w].data(), db.drift_far_field[h][w].data() + 6);
+    if (!db.drift_middle_field.empty())
+      v.insert(v.end(), db.drift_middle_field[h][w].data(), db.drift_middle_field[h][w].data() + 6);
   }
 }
 
@@ -48,6 +50,7 @@ std::size_t unpackFrequency(const std::vector<double>& v, std::size_t at, HydroD
     if (!db.rao.empty()) complex6(db.rao[h][w]);
     if (!db.drift_near_field.empty()) take(db.drift_near_field[h][w].data(), 6);
     if (!db.drift_far_field.empty()) take(db.drift_far_field[h][w].data(), 6);
+    if (!db.drift_middle_field.empty()) take(db.drift_middle_field[h][w].data(), 6);
   }
   return at;
 }
@@ -88,7 +91,7 @@ HydroDatabase solveHydroDatabaseOverRanks(const TriangleMesh& hull, const bem::B
   db.damping.assign(nw, Mat6::Zero());
   for (auto* field : {&db.froude_krylov, &db.diffraction, &db.excitation, &db.rao})
     for (auto& row : *field) row.assign(nw, CVec6::Zero());
-  for (auto* field : {&db.drift_near_field, &db.drift_far_field})
+  for (auto* field : {&db.drift_near_field, &db.drift_far_field, &db.drift_middle_field})
     for (auto& row : *field) row.assign(nw, Vec6::Zero());
   std::vector<double> own;
   for (std::size_t j = 0; j < part.frequencyCount(); ++j) packFrequency(part, j, own);

@@ -36,6 +36,9 @@ struct Options {
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
   bool quiet = false;
+  // --- drift-fd (issue 12): middle-field drift ---
+  bool middle_field = false;
+  // --- end drift-fd ---
 };
 
 // "W0:W1:N": N frequencies evenly spaced from W0 to W1 (rad/s).
@@ -122,6 +125,9 @@ int run(const Options& o) {
   b.lid = o.lid == "auto";
   b.use_symmetry = o.symmetry == "auto";
   b.source = "bhydro bem " + o.mesh;
+  // --- drift-fd (issue 12): middle-field drift ---
+  b.middle_field = o.middle_field;
+  // --- end drift-fd ---
 
   MeshValidationOptions v;
   v.require_closed = true;  // the hydrostatics and the waterline need a closed hull
@@ -173,6 +179,10 @@ const bool registered = registerCommand(
        app.add_option("--density", o->density, "Water density, kg/m^3");
        app.add_option("--gravity", o->gravity, "Gravity, m/s^2");
        app.add_flag("--quiet", o->quiet, "No progress bar");
+       // --- drift-fd (issue 12): middle-field drift ---
+       app.add_flag("--middle-field", o->middle_field,
+                    "Also the middle-field (control-surface) drift F_x, F_y, M_z: drift_middle_field (infinite depth)");
+       // --- end drift-fd ---
        o->transform.addTo(app);
        return [o] { return run(*o); };
      }});

@@ -57,7 +57,7 @@ DOF_NAMES = ("Surge", "Sway", "Heave", "Roll", "Pitch", "Yaw")
 # the float inf.
 _COMPLEX_TABLES = ("excitation", "froude_krylov", "diffraction", "rao")
 _ARRAYS = ("reference_point", "omega", "heading_deg", "added_mass", "damping", "added_mass_inf",
-           "added_mass_zero", "drift_near_field", "drift_far_field", "mass_matrix")
+           "added_mass_zero", "drift_near_field", "drift_far_field", "drift_middle_field", "mass_matrix")
 
 
 def _database_from_json(text):
@@ -79,7 +79,7 @@ def _database_from_json(text):
     for key in ("added_mass", "damping"):
         if key in db:
             db[key] = db[key].reshape(n, 6, 6)
-    for key in _COMPLEX_TABLES + ("drift_near_field", "drift_far_field"):
+    for key in _COMPLEX_TABLES + ("drift_near_field", "drift_far_field", "drift_middle_field"):
         if key in db:
             db[key] = db[key].reshape(h, n, 6)
     return db

@@ -46,6 +46,9 @@ struct HydroDatabase {
   std::vector<std::vector<CVec6>> rao;            // optional: m/m, rad/m
   std::vector<std::vector<Vec6>> drift_near_field;  // optional, mean force per A^2 (N/m^2)
   std::vector<std::vector<Vec6>> drift_far_field;   // optional
+  // optional: the control surface's F_x, F_y, M_z (components 0, 1, 5; the others 0), N/m^2 per A^2
+  // and N m/m^2 (bem_middle_field_drift.h)
+  std::vector<std::vector<Vec6>> drift_middle_field;
 
   // Hydrostatics at equilibrium, about reference_point (optional: zero when absent).
   Mat6 hydrostatic_stiffness = Mat6::Zero();
@@ -115,6 +118,7 @@ struct MultiBodyDatabase {
   std::vector<std::vector<Eigen::VectorXcd>> rao;            // optional
   std::vector<std::vector<Eigen::VectorXd>> drift_near_field;  // optional, N/m^2 per A^2
   std::vector<std::vector<Eigen::VectorXd>> drift_far_field;   // optional
+  std::vector<std::vector<Eigen::VectorXd>> drift_middle_field;  // optional (F_x, F_y, M_z of each body)
 
   std::vector<std::string> warnings;  // what the reader dropped or assumed (e.g. NaN frequencies)
 

@@ -98,6 +98,7 @@ void HydroDatabase::validate() const {
   checkPerHeading(*this, rao, "rao", false);
   checkPerHeadingReal(*this, drift_near_field, "drift_near_field");
   checkPerHeadingReal(*this, drift_far_field, "drift_far_field");
+  checkPerHeadingReal(*this, drift_middle_field, "drift_middle_field");
   if (!allFinite(added_mass_inf) || !allFinite(added_mass_zero) || !allFinite(hydrostatic_stiffness) ||
       !allFinite(mass_matrix) || !allFinite(reference_point) || !allFinite(center_of_buoyancy) ||
       !std::isfinite(volume))
@@ -130,6 +131,8 @@ void moveReferencePoint(HydroDatabase& db, const Vec3& new_point) {
   for (auto& row : db.drift_near_field)
     for (auto& f : row) f.tail<3>() += rx * Vec3(f.head<3>());
   for (auto& row : db.drift_far_field)
+    for (auto& f : row) f.tail<3>() += rx * Vec3(f.head<3>());
+  for (auto& row : db.drift_middle_field)
     for (auto& f : row) f.tail<3>() += rx * Vec3(f.head<3>());
   // RAOs are motions of the reference point.
   for (auto& row : db.rao)
@@ -225,6 +228,7 @@ void MultiBodyDatabase::validate() const {
   checkMultiTable(*this, rao, "rao");
   checkMultiTable(*this, drift_near_field, "drift_near_field");
   checkMultiTable(*this, drift_far_field, "drift_far_field");
+  checkMultiTable(*this, drift_middle_field, "drift_middle_field");
   for (const auto& b : bodies)
     if (!b.reference_point.allFinite() || !b.cg.allFinite() || !std::isfinite(b.volume) ||
         !b.hydrostatic_stiffness.allFinite() || !b.mass_matrix.allFinite())
@@ -257,6 +261,7 @@ HydroDatabase MultiBodyDatabase::body(std::size_t b) const {
   db.rao = bodyTable<Eigen::VectorXcd, CVec6>(rao, b);
   db.drift_near_field = bodyTable<Eigen::VectorXd, Vec6>(drift_near_field, b);
   db.drift_far_field = bodyTable<Eigen::VectorXd, Vec6>(drift_far_field, b);
+  db.drift_middle_field = bodyTable<Eigen::VectorXd, Vec6>(drift_middle_field, b);
   db.hydrostatic_stiffness = body.hydrostatic_stiffness;
   db.volume = body.volume;
   db.center_of_buoyancy = body.center_of_buoyancy;
@@ -293,6 +298,7 @@ MultiBodyDatabase MultiBodyDatabase::fromSingle(const HydroDatabase& db, const s
   m.rao = wholeTable<Eigen::VectorXcd>(db.rao);
   m.drift_near_field = wholeTable<Eigen::VectorXd>(db.drift_near_field);
   m.drift_far_field = wholeTable<Eigen::VectorXd>(db.drift_far_field);
+  m.drift_middle_field = wholeTable<Eigen::VectorXd>(db.drift_middle_field);
   return m;
 }
 

@@ -330,6 +330,11 @@ void validateBemOptions(const BemOptions& o) {
     os << "bem: water depth " << o.depth << " m must be positive and finite, or infinite (inf)";
     throw Error(os.str());
   }
+  if (o.middle_field && std::isfinite(o.depth)) {
+    std::ostringstream os;
+    os << "bem: the middle-field drift needs infinite depth, got depth " << o.depth << " m";
+    throw Error(os.str());
+  }
   if (o.omega.empty()) throw Error("bem: the frequency list is empty");
   if (o.omega.size() > limits::kMaxFrequencies)
     throw Error("bem: " + std::to_string(o.omega.size()) + " frequencies, more than the limit of " +
@@ -904,6 +909,9 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
   // Near-field drift (docs/theory-bem.md, sec. 8): gradient stencils and waterline, once.
   std::unique_ptr<NearFieldDrift> near_field;
   if (o.drift && nh > 0) near_field = std::make_unique<NearFieldDrift>(solver);
+  // Middle-field drift (docs/theory-bem.md, sec. 8.3): the control surface's points, once.
+  std::unique_ptr<MiddleFieldDrift> middle_field;
+  if (o.drift && o.middle_field && nh > 0) middle_field = std::make_unique<MiddleFieldDrift>(solver);
   std::unique_ptr<PanelGradient> gradient;
   if (velocities) {
     gradient = std::make_unique<PanelGradient>(solver.panels());
@@ -974,6 +982,15 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       if (db.drift_near_field.empty()) db.drift_near_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
       const PanelVelocities vel = panelVelocities(solver, near_field->gradient(), r);
       for (std::size_t h = 0; h < nh; ++h) db.drift_near_field[h][w] = near_field->drift(r, vel, h, xi[h]).total();
+      if (middle_field) {
+        if (db.drift_middle_field.empty()) db.drift_middle_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
+        const std::vector<Vec3> m = middle_field->drift(r, xi);
+        for (std::size_t h = 0; h < nh; ++h) {
+          db.drift_middle_field[h][w][0] = m[h].x();
+          db.drift_middle_field[h][w][1] = m[h].y();
+          db.drift_middle_field[h][w][5] = m[h].z();
+        }
+      }
     }
     if (velocities) {
       PanelVelocities v = panelVelocities(solver, *gradient, r);

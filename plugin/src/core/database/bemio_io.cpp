@@ -183,6 +183,12 @@ void saveDatabaseBemio(const HydroDatabase& db, const std::string& path) {
                    "Value of mean drift force (pressure integration)");
     writeExact(f, kHc + "/mean_drift/pressure_integration/val", {6, nh, nf}, packTable(db.drift_near_field, nh, nf, 1.0, real));
   }
+  if (!db.drift_middle_field.empty()) {
+    f.writeDoubles(kHc + "/mean_drift/control_surface/val", {6, nh, nf},
+                   packTable(db.drift_middle_field, nh, nf, rho * g, real).data(),
+                   "Value of mean drift force (control surface)");
+    writeExact(f, kHc + "/mean_drift/control_surface/val", {6, nh, nf}, packTable(db.drift_middle_field, nh, nf, 1.0, real));
+  }
 
   // bullet-hydro extension (SI, exp(-i w t)).
   f.writeString("/bullet_hydro/time_convention", "exp(-i omega t)");
@@ -409,8 +415,11 @@ MultiBodyDatabase readBemio(const std::string& path) {
     place(db.diffraction, readComplex(f, hc + "/excitation/scattering", nh, nf, sX, true), b);
     placeReal(db.drift_far_field, readReal(f, hc + "/mean_drift/momentum_conservation/val", nh, nf, sX), b);
     auto near = readReal(f, hc + "/mean_drift/pressure_integration/val", nh, nf, sX);
-    if (near.empty()) near = readReal(f, hc + "/mean_drift/control_surface/val", nh, nf, sX);
+    auto middle = readReal(f, hc + "/mean_drift/control_surface/val", nh, nf, sX);
+    // A file with the control surface alone (as some BEMIO writers produce): also the near field.
+    if (near.empty()) near = middle;
     placeReal(db.drift_near_field, near, b);
+    placeReal(db.drift_middle_field, middle, b);
     const std::string pr = body + "/properties";
     if (f.exists(pr + "/name") && f.isString(pr + "/name")) props.name = f.readString(pr + "/name");
     if (f.exists(pr + "/cg")) {

@@ -53,7 +53,7 @@ void applyOverrides(MultiBodyDatabase& db, const DatabaseOverrides& ov) {
     for (auto* t : {&db.excitation, &db.froude_krylov, &db.diffraction})
       for (auto& row : *t)
         for (auto& v : row) v *= s;
-    for (auto* t : {&db.drift_near_field, &db.drift_far_field})
+    for (auto* t : {&db.drift_near_field, &db.drift_far_field, &db.drift_middle_field})
       for (auto& row : *t)
         for (auto& v : row) v *= s;
     for (auto& b : db.bodies) b.hydrostatic_stiffness *= s;

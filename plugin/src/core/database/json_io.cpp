@@ -240,6 +240,7 @@ std::string multiBodyDatabaseToJsonString(const MultiBodyDatabase& db) {
   if (!db.rao.empty()) j["rao"] = complexTable(db.rao);
   if (!db.drift_near_field.empty()) j["drift_near_field"] = realTable(db.drift_near_field);
   if (!db.drift_far_field.empty()) j["drift_far_field"] = realTable(db.drift_far_field);
+  if (!db.drift_middle_field.empty()) j["drift_middle_field"] = realTable(db.drift_middle_field);
   if (one) {
     j["hydrostatics"] = hydrostaticsJson(db.bodies[0]);
     if (!db.bodies[0].mass_matrix.isZero(0.0)) j["mass_matrix"] = mat6(db.bodies[0].mass_matrix);
@@ -276,7 +277,7 @@ MultiBodyDatabase multiBodyDatabaseFromJsonString(const std::string& text, const
   static const std::set<std::string> known = {
       "time_convention", "rho", "g", "depth", "reference_point", "bodies", "omega", "heading_deg", "added_mass",
       "damping", "added_mass_inf", "added_mass_zero", "excitation", "froude_krylov", "diffraction", "rao",
-      "drift_near_field", "drift_far_field", "hydrostatics", "mass_matrix"};
+      "drift_near_field", "drift_far_field", "drift_middle_field", "hydrostatics", "mass_matrix"};
   for (const char* required : {"time_convention", "rho", "g", "depth", "omega", "heading_deg", "added_mass", "damping"})
     if (!j.contains(required)) r.fail(required, "missing (required)");
   for (auto it = j.begin(); it != j.end(); ++it)
@@ -360,6 +361,8 @@ MultiBodyDatabase multiBodyDatabaseFromJsonString(const std::string& text, const
   if (j.contains("rao")) db.rao = r.complexTable(j["rao"], "rao", nh, nw);
   if (j.contains("drift_near_field")) db.drift_near_field = r.realTable(j["drift_near_field"], "drift_near_field", nh, nw);
   if (j.contains("drift_far_field")) db.drift_far_field = r.realTable(j["drift_far_field"], "drift_far_field", nh, nw);
+  if (j.contains("drift_middle_field"))
+    db.drift_middle_field = r.realTable(j["drift_middle_field"], "drift_middle_field", nh, nw);
   if (one && j.contains("hydrostatics")) readHydrostatics(r, j["hydrostatics"], "hydrostatics", db.bodies[0]);
   if (one && j.contains("mass_matrix")) db.bodies[0].mass_matrix = r.mat6(j["mass_matrix"], "mass_matrix");
   db.validate();
