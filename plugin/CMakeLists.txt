@@ -29,6 +29,20 @@ if(BHYDRO_NATIVE)
 endif()
 # Eigen alignment pinned as for dense_lu.cpp below: the headers it includes use Eigen types.
 set(BHYDRO_NATIVE_EIGEN_DEFINITIONS EIGEN_MAX_ALIGN_BYTES=16 EIGEN_MAX_STATIC_ALIGN_BYTES=16)
+# Under UBSan (BHYDRO_SANITIZE with `undefined` or `alignment`) the -march=native files are
+# compiled without UBSan's alignment check, and only those: Eigen 3.4's AVX-512 code type-puns
+# std::complex<float> as double (Eigen/src/Core/arch/AVX512/Complex.h:100, pset1<Packet8cf> reads
+# the 8-byte pair through a `const double*` that is only 4-byte aligned), which UBSan reports as
+# "misaligned load ... for type 'const double'" at AVX512/PacketMath.h:242 on every panel solve
+# (issue 15). The load is Eigen's own, not the project's, and is legal on x86-64 (unaligned
+# scalar loads); no EIGEN_MAX_ALIGN_BYTES value changes it. Every other check of UBSan and ASan
+# stays on in these files, and the alignment check stays on in every other file.
+# docs/development.md, "What the sanitizers found".
+set(BHYDRO_NATIVE_SANITIZE_FLAGS "")
+if(BHYDRO_NATIVE AND BHYDRO_SANITIZE MATCHES "undefined|alignment")
+  set(BHYDRO_NATIVE_SANITIZE_FLAGS -fno-sanitize=alignment)
+endif()
+list(APPEND BHYDRO_KERNEL_FLAGS ${BHYDRO_NATIVE_SANITIZE_FLAGS})
 set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/waves/wave_kernels.cpp
   PROPERTIES COMPILE_OPTIONS "${BHYDRO_KERNEL_FLAGS}" COMPILE_DEFINITIONS "${BHYDRO_NATIVE_EIGEN_DEFINITIONS}")
 # The panel solver's single-precision LU (the only user of Eigen with std::complex<float>, behind
@@ -38,6 +52,7 @@ set(BHYDRO_DENSE_LU_FLAGS -O3 $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>
 if(BHYDRO_NATIVE)
   list(APPEND BHYDRO_DENSE_LU_FLAGS -march=native)
 endif()
+list(APPEND BHYDRO_DENSE_LU_FLAGS ${BHYDRO_NATIVE_SANITIZE_FLAGS})
 # Eigen's alignment must be the same in every translation unit: its allocator (aligned_malloc)
 # and other inline functions are merged by the linker across translation units, so with
 # -march=native (AVX-512: 64-byte packets) this file would assume 64-byte aligned storage

@@ -20,6 +20,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "isolated_read.h"
 #include "bhydro/radiation_kernel.h"
 #include "h5_util.h"
 
@@ -318,9 +319,8 @@ std::vector<std::vector<Vec6>> readReal(const h5::File& f, const std::string& ds
   return t;
 }
 
-}  // namespace
-
-MultiBodyDatabase readBemio(const std::string& path) {
+// The reader proper; readBemio runs it in a child process first (isolated_read.h).
+MultiBodyDatabase readBemioInProcess(const std::string& path) {
   h5::File f(path, h5::File::Mode::kRead);
   MultiBodyDatabase db;
   db.source = path;
@@ -441,6 +441,14 @@ MultiBodyDatabase readBemio(const std::string& path) {
     place(db.rao, readComplex(f, "/bullet_hydro/rao", nh, nf, 1.0, false), 0);
   }
   db.validate();
+  return db;
+}
+
+}  // namespace
+
+MultiBodyDatabase readBemio(const std::string& path) {
+  MultiBodyDatabase db;
+  tryInChildProcess(path, "BEMIO HDF5", [&] { db = readBemioInProcess(path); });
   return db;
 }
 

@@ -26,6 +26,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "isolated_read.h"
 #include "text_util.h"
 
 namespace bhydro {
@@ -208,9 +209,8 @@ std::string show(double v) {
   return s.str();
 }
 
-}  // namespace
-
-MultiBodyDatabase readCapytaine(const std::string& path) {
+// The reader proper; readCapytaine runs it in a child process first (isolated_read.h).
+MultiBodyDatabase readCapytaineInProcess(const std::string& path) {
   const NcFile f(path);
   MultiBodyDatabase db;
   db.source = path;
@@ -382,6 +382,14 @@ MultiBodyDatabase readCapytaine(const std::string& path) {
   if (cm.size() == 3 * B)
     for (std::size_t b = 0; b < B; ++b) db.bodies[b].cg = Vec3(cm[3 * b], cm[3 * b + 1], cm[3 * b + 2]);
   db.validate();
+  return db;
+}
+
+}  // namespace
+
+MultiBodyDatabase readCapytaine(const std::string& path) {
+  MultiBodyDatabase db;
+  tryInChildProcess(path, "Capytaine NetCDF", [&] { db = readCapytaineInProcess(path); });
   return db;
 }
 

@@ -9,6 +9,7 @@
 
 #include "bhydro/error.h"
 #include "h5_util.h"
+#include "isolated_read.h"
 #include "text_util.h"
 
 namespace bhydro {
@@ -34,9 +35,15 @@ void saveDatabase(const HydroDatabase& db, const std::string& path) {
 
 namespace {
 
+// In a child process first, as the readers (isolated_read.h): HDF5 leaks on some malformed files
+// already in H5Lexists.
 bool isBemio(const std::string& path) {
-  h5::File f(path, h5::File::Mode::kRead);
-  return f.exists("/simulation_parameters");
+  bool bemio = false;
+  tryInChildProcess(path, "HDF5", [&] {
+    h5::File f(path, h5::File::Mode::kRead);
+    bemio = f.exists("/simulation_parameters");
+  });
+  return bemio;
 }
 
 // What a scene says where a file cannot: WAMIT takes them in its reader (they dimensionalise its

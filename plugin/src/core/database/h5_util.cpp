@@ -74,7 +74,12 @@ bool File::exists(const std::string& object_path) const {
   std::string prefix;
   for (const auto& c : components(object_path)) {
     prefix += "/" + c;
-    if (H5Lexists(id_, prefix.c_str(), H5P_DEFAULT) <= 0) return false;
+    // H5Lexists fails (< 0), rather than answering 0, when the group to look in is corrupt: a
+    // malformed file, not a missing dataset, and HDF5 1.10.8 leaks its metadata cache entries on
+    // that path (fuzz/fuzz_database_bemio, tests/fuzz_regression_test.cpp).
+    const htri_t found = H5Lexists(id_, prefix.c_str(), H5P_DEFAULT);
+    if (found < 0) throw Error("HDF5 file '" + path_ + "' is malformed: object '" + prefix + "' cannot be looked up");
+    if (found == 0) return false;
   }
   return !prefix.empty();
 }

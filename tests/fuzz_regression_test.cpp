@@ -1,0 +1,57 @@
+// The findings of the libFuzzer harnesses (fuzz/, docs/development.md "Fuzzing"), each fed to the
+// entry point its harness calls: the answer must be a bhydro::Error naming the file, in a
+// moment, with no crash and (under the sanitizer build, which checks leaks at exit) no leak.
+// The binary inputs are kept as the fuzzer saved them in fuzz/regressions/.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "bhydro/database_io.h"
+#include "bhydro/error.h"
+#include "bhydro/mesh.h"
+#include "test_support.h"
+
+namespace bhydro {
+namespace {
+
+using test::contains;
+using test::errorOf;
+
+// fuzz_mesh_ply: a PLY header without its end_header line sent assimp 5.2.4's PLY reader into a
+// loop (no answer within libFuzzer's 10 s). The header check before assimp refuses it.
+TEST(FuzzRegressionTest, PlyWithoutEndHeaderIsAnErrorNotAHang) {
+  const std::string input(
+      "ply\nformat binary_little_eerty uchar blue\nelement face 12\nproperty list uchar int vertex_indices\n"
+      "end_heply\nformat binary_little_endian 1.0\ncomment auderni\nt cube\neleme\0",
+      168);
+  const std::string path = test::writeFile(test::scratchDir("fuzz_ply_no_end_header") + "/input.ply", input);
+  const std::string message = errorOf([&] { loadMesh(path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+  EXPECT_TRUE(contains(message, "no end_header line")) << message;
+}
+
+// fuzz_database_bemio: a BEMIO file with a corrupt object header; HDF5 1.10.8 leaked 18 metadata
+// cache entries (424 bytes each, under H5Lexists -> H5O_protect) and could not close the file
+// ("HDF5: infinite loop closing library"). Read in a child process first (isolated_read.h), the
+// file is refused without this process touching it.
+TEST(FuzzRegressionTest, CorruptBemioFileIsAnErrorWithoutLeak) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_bemio_hdf5_leak.h5");
+  const std::string message = errorOf([&] { loadDatabaseBemio(path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+  // The same answer through the loader that picks the format from the file.
+  EXPECT_TRUE(contains(errorOf([&] { loadMultiBodyDatabase(path); }), path));
+}
+
+// fuzz_database_capytaine: a NetCDF4 file whose DIMENSION_LIST attribute points past its global
+// heap; netCDF-C 4.9.0's nc_open reads it through HDF5, which reads out of bounds (SEGV in
+// H5HG_read under H5DSget_num_scales; a leak instead, depending on the memory layout). The
+// program survives: an Error naming the file.
+TEST(FuzzRegressionTest, CorruptCapytaineFileIsAnErrorNotACrash) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_capytaine_hdf5_crash.nc");
+  const std::string message = errorOf([&] { importCapytaine(path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+  EXPECT_TRUE(contains(errorOf([&] { loadMultiBodyDatabase(path); }), path));
+}
+
+}  // namespace
+}  // namespace bhydro
