@@ -3,7 +3,13 @@
 // (must be none), bodies lost (through the sea bed or into the pier) and the energy balance.
 // Not a timed test and not a Google Benchmark: one run, one report (docs/performance.md).
 //
-//   bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S]
+//   bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts]
+//
+// --drag Q: a quadratic drag of Q N s^2/m^2 in surge, sway and heave on every body (the scene's
+// "drag" force, relative to the water at rest), for the question whether the kinetic energy's
+// growth is the missing viscous and radiation damping (docs/development.md, "Soak").
+// --no-contacts: the bodies far apart (20 m instead of 4-8 m), so that contacts between them
+// play no part.
 //
 // Energy balance, summed over the bodies: the mechanical energy
 //   E = sum_b ( 1/2 m |v|^2 + 1/2 w^T I_world w + m g z_cg )
@@ -20,6 +26,8 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
@@ -35,7 +43,7 @@ json vec3(double x, double y, double z) { return json::array({x, y, z}); }
 
 // 50 boxes and cylinders over a 40 m x 40 m area west of the pier, in a steep JONSWAP sea
 // (Hs 3 m, Tp 6 s: Hs / lambda_p = 1/19) heading towards the pier.
-json soakScene(double dt) {
+json soakScene(double dt, double drag_quadratic, bool spread) {
   json s;
   s["water"] = {{"density", 1025.0}, {"depth", kDepth}};
   s["waves"] = {{"type", "irregular"}, {"spectrum", "jonswap"}, {"hs", 3.0},   {"tp", 6.0}, {"gamma", 3.3},
@@ -45,14 +53,17 @@ json soakScene(double dt) {
   s["duration"] = 1.0;
   json bodies = json::array();
   for (int i = 0; i < 50; ++i) {
-    const double x = -20.0 + 4.0 * (i % 10) + 0.5 * std::sin(1.3 * i);
-    const double y = -18.0 + 8.0 * (i / 10) + 0.5 * std::cos(2.1 * i);
+    const double spacing = spread ? 5.0 : 1.0;
+    const double x = spacing * (-20.0 + 4.0 * (i % 10) + 0.5 * std::sin(1.3 * i)) - (spread ? 160.0 : 0.0);
+    const double y = spacing * (-18.0 + 8.0 * (i / 10) + 0.5 * std::cos(2.1 * i));
     json b = {{"name", "body" + std::to_string(i)},
               {"position", vec3(x, y, 0.0)},
               {"orientation_deg", vec3(0.0, 0.0, std::fmod(29.0 * i, 180.0))},
               {"damping", {{"linear", 0.02}, {"angular", 0.1}}},
               {"friction", 0.5},
               {"restitution", 0.05}};
+    if (drag_quadratic > 0.0)
+      b["forces"] = {{"drag", {{"quadratic", json::array({drag_quadratic, drag_quadratic, drag_quadratic, 0.0, 0.0, 0.0})}}}};
     if (i % 2 == 0) {  // a 3 m x 1.6 m x 1.2 m pontoon at half its depth
       b["mesh"] = {{"generator", "box"}, {"length", 3.0}, {"beam", 1.6}, {"draft", 0.6}, {"freeboard", 0.6},
                    {"nx", 3}, {"ny", 2}, {"nz", 2}};
@@ -78,6 +89,9 @@ struct Energy {
   double kinetic = 0.0;     // J
   double hydro_power = 0.0; // W
   double max_speed = 0.0;   // m/s, fastest CG
+  double horizontal_kinetic = 0.0;                       // J, 1/2 m (vx^2 + vy^2)
+  std::vector<std::pair<std::string, double>> power_by;  // W, per force component (lastWrenches)
+  std::size_t fastest = 0;                               // index of the fastest body
 };
 
 Energy energyOf(const bhydro::HydroWorld& world, double gravity) {
@@ -91,10 +105,22 @@ Energy energyOf(const bhydro::HydroWorld& world, double gravity) {
     const double kinetic = 0.5 * m * v.length2() + 0.5 * w.dot(iw);
     e.kinetic += kinetic;
     e.mechanical += kinetic + m * gravity * rb->getCenterOfMassPosition().z();
-    e.max_speed = std::max(e.max_speed, double(v.length()));
+    e.horizontal_kinetic += 0.5 * m * (v.x() * v.x() + v.y() * v.y());
+    if (v.length() > e.max_speed) {
+      e.max_speed = v.length();
+      e.fastest = std::size_t(&body - &world.bodies()[0]);
+    }
     for (const auto& [name, wrench] : body->lastWrenches()) {
-      e.hydro_power += wrench.force.x() * v.x() + wrench.force.y() * v.y() + wrench.force.z() * v.z() +
-                       wrench.moment.x() * w.x() + wrench.moment.y() * w.y() + wrench.moment.z() * w.z();
+      const double power = wrench.force.x() * v.x() + wrench.force.y() * v.y() + wrench.force.z() * v.z() +
+                           wrench.moment.x() * w.x() + wrench.moment.y() * w.y() + wrench.moment.z() * w.z();
+      e.hydro_power += power;
+      bool found = false;
+      for (auto& [n, p] : e.power_by)
+        if (n == name) {
+          p += power;
+          found = true;
+        }
+      if (!found) e.power_by.emplace_back(name, power);
     }
   }
   return e;
@@ -119,17 +145,22 @@ bool lost(const btRigidBody* rb) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  double duration = 3.0 * 3600.0, dt = 0.01, report_every = 600.0;
+  double duration = 3.0 * 3600.0, dt = 0.01, report_every = 600.0, drag = 0.0;
+  bool spread = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--dt" && a + 1 < argc) {
       dt = std::atof(argv[++a]);
     } else if (arg == "--report-every" && a + 1 < argc) {
       report_every = std::atof(argv[++a]);
+    } else if (arg == "--drag" && a + 1 < argc) {
+      drag = std::atof(argv[++a]);
+    } else if (arg == "--no-contacts") {
+      spread = true;
     } else if (!arg.empty() && arg[0] != '-') {
       duration = std::atof(arg.c_str());
     } else {
-      std::fprintf(stderr, "usage: bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S]\n");
+      std::fprintf(stderr, "usage: bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts]\n");
       return 2;
     }
   }
@@ -138,12 +169,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    bhydro::SceneDef def = bhydro::parseScene(soakScene(dt).dump(), "soak (bench/soak.cpp)");
+    bhydro::SceneDef def = bhydro::parseScene(soakScene(dt, drag, spread).dump(), "soak (bench/soak.cpp)");
     bhydro::Simulation sim(def);
     const double g = -def.gravity.z();
     const auto wall0 = std::chrono::steady_clock::now();
     const Energy e0 = energyOf(sim.hydro(), g);
     double e_min = e0.mechanical, e_max = e0.mechanical, hydro_work = 0.0, residual_max = 0.0;
+    std::vector<std::pair<std::string, double>> work_by;  // J, per force component
     long non_finite = 0;
     std::vector<bool> was_lost(sim.hydro().bodies().size(), false);
     int lost_count = 0;
@@ -156,6 +188,15 @@ int main(int argc, char** argv) {
       sim.step();
       const Energy e = energyOf(sim.hydro(), g);
       hydro_work += e.hydro_power * dt;
+      for (const auto& [name, power] : e.power_by) {
+        bool found = false;
+        for (auto& [n, w] : work_by)
+          if (n == name) {
+            w += power * dt;
+            found = true;
+          }
+        if (!found) work_by.emplace_back(name, power * dt);
+      }
       e_min = std::min(e_min, e.mechanical);
       e_max = std::max(e_max, e.mechanical);
       residual_max = std::max(residual_max, e.mechanical - e0.mechanical - hydro_work);
@@ -172,6 +213,13 @@ int main(int argc, char** argv) {
         const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         std::printf("%10.1f %14.5g %14.5g %14.5g %14.5g %10.3g %6d %10.1f\n", sim.time(), e.mechanical - e0.mechanical,
                     e.kinetic, hydro_work, e.mechanical - e0.mechanical - hydro_work, e.max_speed, lost_count, wall);
+        const btRigidBody* fast = bodies[e.fastest]->rigidBody();
+        const btVector3 p = fast->getCenterOfMassPosition(), v = fast->getLinearVelocity();
+        std::printf("%10s horizontal kinetic %.4g J; fastest %s at (%.1f, %.1f, %.2f) m, v (%.2f, %.2f, %.2f) m/s; work by",
+                    "", e.horizontal_kinetic, bodies[e.fastest]->name().c_str(), p.x(), p.y(), p.z(), v.x(), v.y(),
+                    v.z());
+        for (const auto& [name, w] : work_by) std::printf(" %s %.4g J", name.c_str(), w);
+        std::printf("\n");
         std::fflush(stdout);
       }
     }

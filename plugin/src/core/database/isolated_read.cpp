@@ -93,8 +93,11 @@ void tryInChildProcess(const std::string& path, const std::string& format, const
     throw Error(format + " file '" + path + "' is malformed: the " + format +
                 " library crashed reading it (signal " + std::to_string(sig) + ", " + (name ? name : "?") + ")");
   }
-  throw Error(format + " file '" + path + "' could not be read (the reading process exited with status " +
-              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+  // Under AddressSanitizer a crash of the child is caught and reported by the sanitizer, which
+  // then exits with status 1 instead of dying of the signal.
+  throw Error(format + " file '" + path + "' is malformed: the reading process failed (exit status " +
+              std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ", a crash inside the " + format +
+              " library; its report, if any, is on stderr)");
 }
 
 }  // namespace bhydro
