@@ -71,7 +71,7 @@ asan_stage() {
 own_sanitizer_reports() {
   awk '/runtime error:/ && /plugin\/src\// { print; next }
        /ERROR: AddressSanitizer/ { want = 1; head = $0; next }
-       want && /^ *#[0-9]+ / && !/libclang_rt|compiler-rt|in __interceptor_|in __asan_|in operator new|in malloc|in calloc|in realloc|in mem(cpy|move|set|cmp)/ {
+       want && /^ *#[0-9]+ / && !/libclang_rt|compiler-rt|in __interceptor_|in __asan_|in operator new|in malloc|in calloc|in realloc|in mem(cpy|move|set|cmp)|\/include\/c\+\+\// {
          if ($0 ~ /plugin\/src\//) print head " at " $0; want = 0 }' "$1"
 }
 

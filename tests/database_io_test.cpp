@@ -441,6 +441,28 @@ TEST(DatabaseBemio, WriterNormalisesAndConjugates) {
   EXPECT_DOUBLE_EQ(edited.heading[1], 50.0 * kPi / 180.0);
 }
 
+// fuzz/fuzz_database_bemio: a corrupt dataspace claimed up to 6e17 values and the reader
+// allocated for all of them (h5_util.cpp). A dataset that claims more than 10^8 values is
+// refused before any allocation; here 2e8, declared but never written (a file of a few KB).
+TEST(DatabaseBemio, DatasetClaimingTooManyValuesIsRefusedBeforeAllocating) {
+  const std::string path = test::scratchDir("database_bemio_huge_dataspace") + "/huge.h5";
+  {
+    hid_t f = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    hid_t group = H5Gcreate2(f, "/simulation_parameters", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const hsize_t dims[1] = {200000000};
+    hid_t space = H5Screate_simple(1, dims, nullptr);
+    hid_t d = H5Dcreate2(f, "/simulation_parameters/rho", H5T_IEEE_F64LE, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    H5Dclose(d);
+    H5Sclose(space);
+    H5Gclose(group);
+    H5Fclose(f);
+  }
+  const std::string m = test::errorOf([&] { loadDatabaseBemio(path); });
+  EXPECT_NE(m.find("huge.h5"), std::string::npos) << m;
+  EXPECT_NE(m.find("/simulation_parameters/rho"), std::string::npos) << m;
+  EXPECT_NE(m.find("claims 200000000 values, more than the limit of 100000000"), std::string::npos) << m;
+}
+
 TEST(DatabaseBemio, ErrorsNameFileAndDataset) {
   const std::string dir = test::scratchDir("database_bemio_errors");
   const std::string path = dir + "/partial.h5";

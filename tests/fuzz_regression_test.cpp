@@ -30,6 +30,56 @@ TEST(FuzzRegressionTest, PlyWithoutEndHeaderIsAnErrorNotAHang) {
   EXPECT_TRUE(contains(message, "no end_header line")) << message;
 }
 
+// fuzz_mesh_ply: an ASCII PLY whose vertex lines hold 7 numbers where the header says 6; assimp
+// 5.2.4 read four faces with no vertex index and kept the header's primitive types, and its
+// Triangulate step stopped the process on an assertion ("numOut != pMesh->mNumFaces",
+// TriangulateProcess.cpp:238: SIGABRT, also in the Release CLI). loadMesh now checks the faces
+// and recomputes the primitive types before assimp's post-processing.
+TEST(FuzzRegressionTest, PlyFaceWithoutVertexIndicesIsAnErrorNotAnAbort) {
+  const std::string input =
+      "ply\n"
+      "format ascii 1.0\n"
+      "comment unit cube\n"
+      "element vertex 8\n"
+      "property float x\n"
+      "property float y\n"
+      "property float z\n"
+      "property uchar red\n"
+      "property uchar green\n"
+      "property uchar blue\n"
+      "element face 12\n"
+      "property list uchar int vertex_indices\n"
+      "end_header\n"
+      "-0.5 -0.5 -0.75 200 100 5000 50\n"
+      "3 0 2 1\n"
+      "3 1 2 3\n"
+      "3 4 5 6\n"
+      "3 5 7 6\n"
+      "3 0 1 4\n"
+      "3 1 50\n"
+      "0.5 0.5 -0.75 200 100 50\n"
+      "-0.5 -0.5 0.25 200 100 50\n"
+      "0.5 -0.5 0.25 200 100 50\n"
+      "-0.5 0.5 0.25 200 100 50\n"
+      "0.5 0.5 0.25 200 100 50\n"
+      "3 0 2 1\n"
+      "3 1 2 3\n"
+      "3 4 5 6\n"
+      "3 5 7 6\n"
+      "3 0 1 4\n"
+      "3 1 5 4\n"
+      "3 2 6 3\n"
+      "3 3 6 7\n"
+      "3 0 4 2\n"
+      "3 2 4 6\n"
+      "3 1 3 5\n"
+      "3 3 7 5\n";
+  const std::string path = test::writeFile(test::scratchDir("fuzz_ply_empty_face") + "/input.ply", input);
+  const std::string message = errorOf([&] { loadMesh(path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+  EXPECT_TRUE(contains(message, "face 0 of mesh 0 has no vertex indices")) << message;
+}
+
 // fuzz_database_bemio: a BEMIO file with a corrupt object header; HDF5 1.10.8 leaked 18 metadata
 // cache entries (424 bytes each, under H5Lexists -> H5O_protect) and could not close the file
 // ("HDF5: infinite loop closing library"). Read in a child process first (isolated_read.h), the

@@ -8,6 +8,8 @@
 #include <csignal>
 #include <new>
 #include <string>
+#include <thread>
+#include <chrono>
 
 #include "bhydro/error.h"
 #include "test_support.h"
@@ -47,6 +49,21 @@ TEST(IsolatedReadTest, ACrashInTheReaderIsAnErrorNamingTheFile) {
   });
   EXPECT_TRUE(contains(message, "Capytaine NetCDF file 'crash.nc'")) << message;
   EXPECT_TRUE(contains(message, "signal " + std::to_string(SIGABRT))) << message;
+  EXPECT_EQ(runs_here, 0);
+}
+
+TEST(IsolatedReadTest, AReaderPastTheTimeLimitIsStoppedWithAnError) {
+  int runs_here = 0;
+  const std::string message = errorOf([&] {
+    tryInChildProcess(
+        "slow.nc", "Capytaine NetCDF",
+        [&] {
+          ++runs_here;
+          std::this_thread::sleep_for(std::chrono::seconds(30));
+        },
+        1);
+  });
+  EXPECT_TRUE(contains(message, "Capytaine NetCDF file 'slow.nc' is malformed: reading it took longer than 1 s")) << message;
   EXPECT_EQ(runs_here, 0);
 }
 

@@ -31,6 +31,19 @@ struct Handle {
   Handle& operator=(const Handle&) = delete;
 };
 
+// The most values one dataset or attribute may claim before we allocate for it: 10^8 doubles
+// (800 MB), far above any real database (a 10-body BEMIO file of 500 frequencies and 100
+// headings holds about 4e6 values in its largest dataset). A corrupt dataspace claimed up to
+// 6e17 (fuzz/fuzz_database_bemio: std::vector's allocation past the address space).
+constexpr hssize_t kMaxDatasetValues = 100000000;
+
+void checkCount(const File& f, const std::string& dataset, hssize_t n) {
+  if (n < 0) f.fail(dataset, "has an unreadable dataspace (the file is malformed)");
+  if (n > kMaxDatasetValues)
+    f.fail(dataset, "claims " + std::to_string(n) + " values, more than the limit of " +
+                        std::to_string(kMaxDatasetValues) + " (the file is malformed)");
+}
+
 std::vector<std::string> components(const std::string& path) {
   std::vector<std::string> out;
   std::stringstream s(path);
@@ -163,6 +176,7 @@ std::vector<double> File::readDoubles(const std::string& dataset, std::vector<hs
   std::vector<hsize_t> shape(rank > 0 ? rank : 0);
   if (rank > 0) H5Sget_simple_extent_dims(space.id, shape.data(), nullptr);
   const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+  checkCount(*this, dataset, n);
   std::vector<double> out(n > 0 ? static_cast<std::size_t>(n) : 0);
   if (!out.empty() && H5Dread(d.id, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
     fail(dataset, "cannot read");
@@ -191,6 +205,7 @@ std::vector<std::string> File::readStrings(const std::string& dataset) const {
   if (H5Tget_class(t.id) != H5T_STRING) fail(dataset, "is not a string");
   Handle space(H5Dget_space(d.id), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+  checkCount(*this, dataset, n);
   std::vector<std::string> out;
   if (H5Tis_variable_str(t.id) > 0) {
     std::vector<char*> ptrs(n, nullptr);
@@ -201,6 +216,7 @@ std::vector<std::string> File::readStrings(const std::string& dataset) const {
     H5Dvlen_reclaim(mt.id, space.id, H5P_DEFAULT, ptrs.data());
   } else {
     const std::size_t size = H5Tget_size(t.id);
+    checkCount(*this, dataset, hssize_t(size) * n);
     std::vector<char> buf(size * n + 1, '\0');
     if (H5Dread(d.id, t.id, H5S_ALL, H5S_ALL, H5P_DEFAULT, buf.data()) < 0) fail(dataset, "cannot read");
     for (hssize_t i = 0; i < n; ++i) {
@@ -263,6 +279,7 @@ std::vector<std::string> File::dimensionNames(const std::string& dataset) const 
   Handle a(H5Aopen(d.id, "DIMENSION_LIST", H5P_DEFAULT), H5Aclose);
   Handle space(H5Aget_space(a.id), H5Sclose);
   const hssize_t n = H5Sget_simple_extent_npoints(space.id);
+  checkCount(*this, dataset, n);
   Handle vt(H5Tvlen_create(H5T_STD_REF_OBJ), H5Tclose);
   std::vector<hvl_t> buf(n > 0 ? n : 0);
   if (n <= 0 || H5Aread(a.id, vt.id, buf.data()) < 0) fail(dataset, "cannot read DIMENSION_LIST");

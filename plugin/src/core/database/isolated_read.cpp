@@ -1,10 +1,12 @@
 #include "isolated_read.h"
 
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <cerrno>
 #include <csignal>
+#include <chrono>
 #include <cstring>
 #include <exception>
 
@@ -27,21 +29,29 @@ void writeAll(int fd, const std::string& text) {
   }
 }
 
-std::string readAll(int fd) {
-  std::string text;
+// Reads until the writer closes the pipe; false if that takes longer than `limit_seconds`.
+bool readAll(int fd, int limit_seconds, std::string& text) {
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(limit_seconds);
   char buffer[4096];
   for (;;) {
+    const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(deadline - std::chrono::steady_clock::now());
+    if (left.count() <= 0) return false;
+    pollfd p{fd, POLLIN, 0};
+    const int ready = ::poll(&p, 1, static_cast<int>(left.count()));
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) return false;
     const ssize_t n = ::read(fd, buffer, sizeof(buffer));
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) break;
     text.append(buffer, static_cast<std::size_t>(n));
   }
-  return text;
+  return true;
 }
 
 }  // namespace
 
-void tryInChildProcess(const std::string& path, const std::string& format, const std::function<void()>& read) {
+void tryInChildProcess(const std::string& path, const std::string& format, const std::function<void()>& read,
+                       int time_limit_seconds) {
   int message_pipe[2];
   if (::pipe(message_pipe) != 0) {  // no child possible: read in this process as before
     read();
@@ -74,8 +84,15 @@ void tryInChildProcess(const std::string& path, const std::string& format, const
     ::_exit(code);
   }
   ::close(message_pipe[1]);
-  const std::string message = readAll(message_pipe[0]);
+  std::string message;
+  const bool finished = readAll(message_pipe[0], time_limit_seconds, message);
   ::close(message_pipe[0]);
+  if (!finished) {
+    ::kill(child, SIGKILL);
+    ::waitpid(child, nullptr, 0);
+    throw Error(format + " file '" + path + "' is malformed: reading it took longer than " +
+                std::to_string(time_limit_seconds) + " s (stopped)");
+  }
   int status = 0;
   while (::waitpid(child, &status, 0) < 0) {
     if (errno != EINTR) throw Error(format + " file '" + path + "': cannot wait for the reading process");

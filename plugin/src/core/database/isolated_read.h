@@ -18,6 +18,11 @@ namespace bhydro {
 // nc_open) or leak their metadata cache (H5O_protect) on some malformed files, found by
 // fuzz/fuzz_database_capytaine and fuzz/fuzz_database_bemio; no check of ours before the call
 // can tell those files apart.
-void tryInChildProcess(const std::string& path, const std::string& format, const std::function<void()>& read);
+// A child still reading after `time_limit_seconds` is killed and that is an Error too: these
+// files are read in well under a second, and a parser looping or allocating without bound on a
+// malformed header (a NetCDF3 header that made netCDF-C 4.9.0 ask for 13 GB, found by
+// fuzz/fuzz_database_capytaine) must not hang the caller.
+void tryInChildProcess(const std::string& path, const std::string& format, const std::function<void()>& read,
+                       int time_limit_seconds = 60);
 
 }  // namespace bhydro

@@ -67,6 +67,30 @@ void checkPlyHeaderAgainstFileSize(const std::string& path) {
   }
 }
 
+// assimp 5.2.4's PLY importer lets faces with no vertex index through (a malformed ASCII body,
+// its vertex lines longer than the header says) and sets the mesh's primitive types from the
+// header rather than from the faces; ValidateDataStructure accepts both, and Triangulate then
+// stops the process on an assertion ("numOut != pMesh->mNumFaces", found by fuzz/fuzz_mesh_ply).
+// So the faces are checked here, and each mesh's primitive types recomputed from them, before
+// any other post-processing step runs.
+void checkFacesAndPrimitiveTypes(const std::string& path, const aiScene* scene) {
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    aiMesh* am = scene->mMeshes[m];
+    unsigned types = 0;
+    for (unsigned f = 0; f < am->mNumFaces; ++f) {
+      const unsigned n = am->mFaces[f].mNumIndices;
+      if (n == 0) {
+        std::ostringstream s;
+        s << "mesh file '" << path << "': face " << f << " of mesh " << m << " has no vertex indices";
+        throw Error(s.str());
+      }
+      types |= n == 1 ? aiPrimitiveType_POINT : n == 2 ? aiPrimitiveType_LINE : n == 3 ? aiPrimitiveType_TRIANGLE
+                                                                                      : aiPrimitiveType_POLYGON;
+    }
+    am->mPrimitiveTypes = types;
+  }
+}
+
 }  // namespace
 
 TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshValidationOptions& options) {
@@ -79,8 +103,11 @@ TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshVal
   // aiProcess_ValidateDataStructure runs first and rejects what the importer let through (a
   // face index past the vertex array of a malformed PLY, found by fuzz/fuzz_mesh_ply), which
   // the later steps would otherwise read out of bounds.
-  const aiScene* scene = importer.ReadFile(
-      path, aiProcess_ValidateDataStructure | aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+  if (scene) {
+    checkFacesAndPrimitiveTypes(path, scene);
+    scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_PreTransformVertices);
+  }
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no triangle mesh in the file";
