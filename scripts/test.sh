@@ -86,9 +86,14 @@ fuzz_stage() {
     local corpus="$root/fuzz/corpus/${name#fuzz_}" work="$root/build-asan/fuzz-corpus/${name#fuzz_}"
     mkdir -p "$work"
     local seeds=("$work"); [ -d "$corpus" ] && seeds+=("$corpus")
+    # The HDF5 and netCDF readers run in a child process (isolated_read.cpp); when the child
+    # crashes inside libhdf5, AddressSanitizer symbolises its report before the child ends,
+    # which took more than 10 s on a loaded machine: their limit is 30 s.
+    local timeout=10
+    case "$name" in fuzz_database_bemio|fuzz_database_capytaine) timeout=30 ;; esac
     printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds"
     # New inputs go to the work folder (the first one), never into the repository's corpus.
-    if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" -timeout=10 -rss_limit_mb=2048 \
+    if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" -timeout="$timeout" -rss_limit_mb=2048 \
             -print_final_stats=1 "${seeds[@]}" 2>"$findings/$name.log"); then
       ok=1
       tail -n 60 "$findings/$name.log"
