@@ -157,7 +157,7 @@ TEST_F(QuadraticVelocitySceneTest, BadInputIsAnErrorNamingTheField) {
   // An unknown value.
   const std::string unknown = message(body + R"(, "database": "auto", "forces": {"quadratic_velocity": "diffraction"}}]})");
   EXPECT_NE(unknown.find("bodies[0].forces.quadratic_velocity"), std::string::npos) << unknown;
-  EXPECT_NE(unknown.find("\"incident\" or \"total\""), std::string::npos) << unknown;
+  EXPECT_NE(unknown.find("\"incident\", \"total\" or \"complete\""), std::string::npos) << unknown;
   // No database at all.
   const std::string none = message(body + R"(, "forces": {"quadratic_velocity": "total"}}]})");
   EXPECT_NE(none.find("bodies[0].forces.quadratic_velocity"), std::string::npos) << none;

@@ -17,6 +17,7 @@
 #include "bhydro/rao_analysis.h"
 #include "bhydro/spectral_analysis.h"
 #include "bhydro/wetted_surface.h"
+#include "reference/disturbance_drift_terms.h"
 #include "validation_case.h"
 
 namespace bhydro::validation {
@@ -180,7 +181,16 @@ bool nearResonance(const std::vector<double>& peaks, double w) {
 // field velocity and waterline terms (bem_near_field_drift.h) minus the same terms of the incident
 // wave alone (zeta_I - x3 in the waterline, v_I in the velocity term), which the Froude-Krylov
 // clipping already has. Per unit wave amplitude squared, head seas.
-double disturbanceTermsNearField(const SeedCylinder& c, const Prepared& p, double omega) {
+// And (moving_body) the frequency-domain mean of what MovingBodyTermsModel ("complete") adds at
+// the same motions (docs/theory.md, "Second-order terms of a moving body"): the disturbance's
+// motion term, less the diffraction model's phase shift -1/2 Re{i k F_D conj(xi_1)}, the rotation
+// 1/2 Re{alpha_t x conj(F_D + F_R - F_Ainf)}, F_R = (w^2 A + i w B) xi, F_Ainf = w^2 A(inf) xi,
+// alpha_t = (xi_4, xi_5, 0), and the added-mass frame A(inf) 1/2 Re[omega x conj(v); 0].
+struct DisturbanceMeans {
+  double total = 0.0;        // "total": velocity and waterline terms
+  double moving_body = 0.0;  // "complete" adds this
+};
+DisturbanceMeans disturbanceTermsNearField(const SeedCylinder& c, const Prepared& p, double omega) {
   bem::BemOptions o;
   o.reference_point = c.cg();
   const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(c.mesh())), o);
@@ -188,15 +198,23 @@ double disturbanceTermsNearField(const SeedCylinder& c, const Prepared& p, doubl
   const bem::FrequencyResult r = solver.solveFrequency(omega, {0.0});
   const bem::PanelVelocities v = bem::panelVelocities(solver, nf.gradient(), r);
   const CVec6 xi = p.db.rao[0][indexOf(p.db.omega, omega)];
-  const bem::NearFieldDriftTerms all = nf.drift(r, v, 0, xi, CVec6::Zero());
-  bem::FrequencyResult r0 = r;
-  r0.diffraction_potential.setZero();
-  r0.radiation_potential.setZero();
-  bem::PanelVelocities v0 = v;
-  for (auto& m : v0.diffraction) m.setZero();
-  for (auto& m : v0.radiation) m.setZero();
-  const bem::NearFieldDriftTerms incident = nf.drift(r0, v0, 0, xi, CVec6::Zero());
-  return (all.velocity[0] - incident.velocity[0]) + (all.waterline[0] - incident.waterline[0]);
+  const bem::NearFieldDriftTerms d = reference::disturbanceDriftTerms(nf, r, v, 0, xi);
+  DisturbanceMeans out;
+  out.total = d.velocity[0] + d.waterline[0];
+  const CVec6& fD = r.diffraction[0];
+  const double w = omega;
+  const CVec6 f1 = fD + ((w * w * (r.added_mass - p.db.added_mass_inf)).cast<Complex>() +
+                         Complex(0.0, w) * r.damping.cast<Complex>()) * xi;
+  // Re(a x conj(b)) / 2, surge component: (a_y conj(b_z) - a_z conj(b_y)) / 2 with a_z = 0.
+  const double rotation = 0.5 * (xi[4] * std::conj(f1[2])).real();
+  const double phase_shift = -0.5 * (Complex(0.0, r.wavenumber) * fD[0] * std::conj(xi[0])).real();
+  // omega x v, surge: omega_y v_z - omega_z v_y, omega = -i w alpha, v = -i w xi.
+  Vec6 wxv = Vec6::Zero();
+  wxv[0] = 0.5 * w * w * (xi[4] * std::conj(xi[2])).real();
+  wxv[2] = -0.5 * w * w * (xi[4] * std::conj(xi[0])).real();
+  const double added_mass_frame = (p.db.added_mass_inf * wxv)[0];
+  out.moving_body = d.motion[0] + phase_shift + rotation + added_mass_frame;
+  return out;
 }
 
 // The panel solver's RAO of `dof` against kR, up to kr_max.
@@ -238,6 +256,8 @@ Figure cylinder1Responses(const Options& o) {
   const RaoResult td = runRaoAnalysis(cylinderScene(kCylinder1, p), raoSettings(omega, 0.01, o));
   // Fig. 6 again with the diffraction and radiation velocities in the quadratic pressure.
   const RaoResult td_total = runRaoAnalysis(cylinderScene(kCylinder1, p, "total"), raoSettings(omega, 0.01, o));
+  // And with the moving body's motion and rotation terms of the disturbance ("complete").
+  const RaoResult td_complete = runRaoAnalysis(cylinderScene(kCylinder1, p, "complete"), raoSettings(omega, 0.01, o));
   const char* names[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   const char* units[] = {"x / A", "", "z / A", "", "theta / (k A)", ""};
   double worst_off = 0.0, worst_at = 0.0;
@@ -263,28 +283,35 @@ Figure cylinder1Responses(const Options& o) {
     double mean = 0.0;
     for (const auto& [name, t] : r.bodies[0].forces)
       if (name == "froude_krylov" || name == "diffraction" || name == "radiation_memory" ||
-          name == "quadratic_velocity")
+          name == "quadratic_velocity" || name == "moving_body_terms")
         mean += t.mean[i][0];
     return mean / (drift_scale * r.wave_amplitude[i] * r.wave_amplitude[i]);
   };
   Curve drift{"time domain: mean horizontal wave force (incident velocity)", {}, {}, "o-"};
   Curve drift_total{"time domain, disturbance velocities and waterline elevation added", {}, {}, "s-"};
+  Curve drift_complete{"time domain, complete (motion and rotation terms of the disturbance too)", {}, {}, "D-"};
   std::vector<double> near_at_case;
   for (std::size_t i = 0; i < omega.size(); ++i) {
     drift.x.push_back(krs[i]);
     drift.y.push_back(meanWaveForce(td, i));
     drift_total.x.push_back(krs[i]);
     drift_total.y.push_back(meanWaveForce(td_total, i));
+    drift_complete.x.push_back(krs[i]);
+    drift_complete.y.push_back(meanWaveForce(td_complete, i));
     const std::size_t j = indexOf(p.db.omega, omega[i]);
     near_at_case.push_back(p.db.drift_near_field.empty() ? 0.0 : p.db.drift_near_field[0][j][0] / drift_scale);
   }
   // The added terms alone: the quadratic_velocity component's mean against the frequency-domain
   // mean of the same terms (velocity cross and quadratic terms, disturbance waterline terms).
-  std::vector<double> td_added, fd_added;
+  std::vector<double> td_added, fd_added, td_moving, fd_moving;
   for (std::size_t i = 0; i < omega.size(); ++i) {
     const auto& qv = td_total.bodies[0].forces.at("quadratic_velocity");
     td_added.push_back(qv.mean[i][0] / (drift_scale * td_total.wave_amplitude[i] * td_total.wave_amplitude[i]));
-    fd_added.push_back(disturbanceTermsNearField(kCylinder1, p, omega[i]) / drift_scale);
+    const DisturbanceMeans fd = disturbanceTermsNearField(kCylinder1, p, omega[i]);
+    fd_added.push_back(fd.total / drift_scale);
+    const auto& mb = td_complete.bodies[0].forces.at("moving_body_terms");
+    td_moving.push_back(mb.mean[i][0] / (drift_scale * td_complete.wave_amplitude[i] * td_complete.wave_amplitude[i]));
+    fd_moving.push_back(fd.moving_body / drift_scale);
   }
   {
     std::ostringstream c;
@@ -292,13 +319,14 @@ Figure cylinder1Responses(const Options& o) {
     for (std::size_t i = 0; i < omega.size(); ++i) {
       const std::size_t j = indexOf(p.db.omega, omega[i]);
       c << "kR " << krs[i] << ": time domain " << drift.y[i] << " (incident), " << drift_total.y[i]
-        << " (total); frequency domain near field " << near_at_case[i] << ", far field "
+        << " (total), " << drift_complete.y[i] << " (complete); frequency domain near field " << near_at_case[i] << ", far field "
         << p.db.drift_far_field[0][j][0] / drift_scale << "; added terms: time domain " << td_added[i]
-        << ", frequency domain " << fd_added[i] << "\n";
+        << ", frequency domain " << fd_added[i] << "; moving-body terms: time domain " << td_moving[i]
+        << ", frequency domain " << fd_moving[i] << "\n";
     }
     std::fprintf(stderr, "Fig. 6 drift per rho g A^2 R:\n%s", c.str().c_str());
   }
-  Panel p6{"Fig. 6: horizontal drift force", "kR", "F / (rho g A^2 R)", {drift, drift_total}};
+  Panel p6{"Fig. 6: horizontal drift force", "kR", "F / (rho g A^2 R)", {drift, drift_total, drift_complete}};
   if (!p.db.drift_far_field.empty()) {
     Curve ff{"frequency domain, far field", {}, {}, "-"}, nf{"frequency domain, near field", {}, {}, "--"};
     for (std::size_t i = 0; i < p.db.omega.size(); ++i) {
@@ -330,6 +358,23 @@ Figure cylinder1Responses(const Options& o) {
     if (krs[i] >= 0.6) worst_added = std::max(worst_added, std::abs(td_added[i] - fd_added[i]) / std::abs(fd_added[i]));
   f.checks.push_back({"Fig. 6, kR >= 0.6: mean of the added disturbance terms, time vs frequency domain (worst relative)",
                       worst_added, 0.10});
+  double worst_moving = 0.0;
+  for (std::size_t i = 0; i < omega.size(); ++i)
+    if (krs[i] >= 0.6) worst_moving = std::max(worst_moving, std::abs(td_moving[i] - fd_moving[i]) / std::abs(fd_moving[i]));
+  f.checks.push_back({"Fig. 6, kR >= 0.6: mean of the moving-body terms (\"complete\"), time vs frequency domain (worst "
+                      "relative)",
+                      worst_moving, 0.10});
+  // Issue 12's first check: with "complete" the time-domain drift is the far field at the same
+  // motions within 10 % for kR 0.2 to 1.25 outside +-15 % of the pitch resonance.
+  double worst_complete = 0.0;
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    if (krs[i] < 0.2 - 1e-9 || std::abs(omega[i] - peaks[1]) < 0.15 * peaks[1]) continue;
+    const double far = p.db.drift_far_field[0][indexOf(p.db.omega, omega[i])][0] / drift_scale;
+    worst_complete = std::max(worst_complete, std::abs(drift_complete.y[i] - far) / std::abs(far));
+  }
+  f.checks.push_back({"Fig. 6, \"complete\", kR 0.2-1.25 outside +-15 % of the pitch resonance: time domain vs far "
+                      "field (worst relative)",
+                      worst_complete, 0.10});
 
   f.commentary =
       "Cylinder 1 (R = 1 m, T = 1 m, KG = 0.485 m, k_yy = 0.742 m, surge spring 0.1 kN/m, deep water, "

@@ -222,12 +222,12 @@ BodyForcesDef parseForces(const Field& f) {
   }
   if (f.has("quadratic_velocity")) {
     d.quadratic_velocity = f["quadratic_velocity"].string();
-    if (d.quadratic_velocity != "incident" && d.quadratic_velocity != "total")
-      f["quadratic_velocity"].fail("must be \"incident\" or \"total\"");
+    if (d.quadratic_velocity != "incident" && d.quadratic_velocity != "total" && d.quadratic_velocity != "complete")
+      f["quadratic_velocity"].fail("must be \"incident\", \"total\" or \"complete\"");
     // The model adds only the remainder of the Froude-Krylov quadratic pressure, so it needs that
     // pressure itself.
-    if (d.quadratic_velocity == "total" && (!d.froude_krylov || !d.terms.quadratic))
-      f["quadratic_velocity"].fail("\"total\" needs \"froude_krylov\" with its quadratic pressure on");
+    if (d.quadratic_velocity != "incident" && (!d.froude_krylov || !d.terms.quadratic))
+      f["quadratic_velocity"].fail("\"" + d.quadratic_velocity + "\" needs \"froude_krylov\" with its quadratic pressure on");
   }
   if (f.has("roll_damping")) {
     const Field r = f["roll_damping"];
@@ -478,9 +478,10 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
   }
   if ((b.forces.radiation != "none" || b.forces.diffraction) && b.database.empty())
     f["forces"].fail("asks for radiation or diffraction, which need a hydrodynamic \"database\" for the body");
-  if (b.forces.quadratic_velocity == "total" && b.database.empty())
-    f["forces"]["quadratic_velocity"].fail(
-        "\"total\" needs the panel velocities of a panel solution: give the body \"database\": \"auto\"");
+  if (b.forces.quadratic_velocity != "incident" && b.database.empty())
+    f["forces"]["quadratic_velocity"].fail("\"" + b.forces.quadratic_velocity +
+                                           "\" needs the panel velocities of a panel solution: give the body "
+                                           "\"database\": \"auto\"");
   if (f.has("springs")) {
     const Field s = f["springs"];
     for (std::size_t i = 0; i < s.arraySize(); ++i) b.springs.push_back(parseSpring(s.at(i)));

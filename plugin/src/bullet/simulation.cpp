@@ -24,6 +24,7 @@
 #include "bhydro/limits.h"
 #include "bhydro/ikeda_roll_damping.h"
 #include "bhydro/mesh_generators.h"
+#include "bhydro/moving_body_terms_model.h"
 #include "bhydro/scene.h"
 #include "bhydro/wetted_surface.h"
 
@@ -333,7 +334,8 @@ double radiationVelocityFrequency(const WaveField& waves, const PanelVelocityTab
 HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const TriangleMesh& mesh, const Mat3& inertia,
                                 const SceneDef& scene, const std::string& where, const WaveField& waves) {
   HydroDatabase db;
-  const bool total_velocity = b.forces.quadratic_velocity == "total";
+  // "complete" is "total" plus the moving body's motion and rotation terms (MovingBodyTermsModel).
+  const bool total_velocity = b.forces.quadratic_velocity == "total" || b.forces.quadratic_velocity == "complete";
   std::shared_ptr<const PanelVelocityTable> velocities = b.panel_velocities;
   try {
     db = b.database == "auto"
@@ -386,13 +388,23 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
   }
   if (total_velocity) {
     if (!velocities || velocities->empty())
-      throw Error(where + ": forces.quadratic_velocity \"total\" needs the panel velocities of the panel solution, "
+      throw Error(where + ": forces.quadratic_velocity \"" + b.forces.quadratic_velocity +
+                  "\" needs the panel velocities of the panel solution, "
                   "which the database file '" + b.database + "' does not hold: use \"database\": \"auto\"");
     const PanelVelocityTable body_axes = toBodyAxes(*velocities, fb.meshToBody().orientation);
     auto quadratic = std::make_unique<QuadraticVelocityModel>(body_axes, waves, scene.water.density,
                                                               radiationVelocityFrequency(waves, body_axes));
     quadratic->setPhaseOrigin(phase_origin);
     fb.addForceModel(std::move(quadratic));
+    if (b.forces.quadratic_velocity == "complete") {
+      MovingBodyTermsOptions options;
+      options.density = scene.water.density;
+      options.radiation_omega = radiationVelocityFrequency(waves, body_axes);
+      options.diffraction_follows_body = b.forces.diffraction;
+      if (b.forces.radiation != "none") options.added_mass_inf = fb.addedMassBodyAxes();
+      options.phase_origin = phase_origin;
+      fb.addForceModel(std::make_unique<MovingBodyTermsModel>(body_axes, waves, options));
+    }
   }
   return db;
 }

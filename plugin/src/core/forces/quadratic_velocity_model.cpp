@@ -7,16 +7,13 @@
 
 #include "bhydro/diffraction_model.h"
 #include "bhydro/error.h"
+#include "panel_table_lookup.h"
 
 namespace bhydro {
 namespace {
 
 Eigen::MatrixXcd interpolate(const std::vector<double>& omega, const std::vector<Eigen::MatrixXcd>& table, double w) {
-  if (omega.size() == 1 || w <= omega.front()) return table.front();
-  if (w >= omega.back()) return table.back();
-  const std::size_t i = std::size_t(std::upper_bound(omega.begin(), omega.end(), w) - omega.begin());
-  const double f = (w - omega[i - 1]) / (omega[i] - omega[i - 1]);
-  return (1.0 - f) * table[i - 1] + f * table[i];
+  return detail::interpolateInOmega(omega, table, w);
 }
 
 }  // namespace
@@ -79,18 +76,11 @@ Eigen::VectorXcd QuadraticVelocityModel::waterlineElevationAt(std::size_t headin
 }
 
 std::size_t QuadraticVelocityModel::nearestHeading(double relative_heading) const {
-  std::size_t best = 0;
-  for (std::size_t h = 0; h < table_.heading.size(); ++h)
-    if (std::abs(std::remainder(relative_heading - table_.heading[h], 2 * kPi)) <
-        std::abs(std::remainder(relative_heading - table_.heading[best], 2 * kPi)))
-      best = h;
-  return best;
+  return detail::nearestHeadingIndex(table_.heading, relative_heading);
 }
 
 Eigen::MatrixXcd QuadraticVelocityModel::diffractionAt(std::size_t heading_index, double omega) const {
-  std::vector<Eigen::MatrixXcd> at_heading;
-  for (std::size_t w = 0; w < table_.omega.size(); ++w) at_heading.push_back(table_.diffraction[w][heading_index]);
-  return interpolate(table_.omega, at_heading, omega);
+  return detail::diffractionVelocityAt(table_, heading_index, omega);
 }
 
 void QuadraticVelocityModel::updateHeadings(const ForceContext& c) {
@@ -172,10 +162,7 @@ Wrench QuadraticVelocityModel::waterlineForce(const ForceContext& c) {
 
 void QuadraticVelocityModel::endStep(const ForceContext& c) {
   // dU/dt by a backward difference of the body-axes velocities between substeps.
-  const Mat3 Rt = c.state.pose.orientation.normalized().toRotationMatrix().transpose();
-  Vec6 u;
-  u.head<3>() = Rt * c.state.linear_velocity;
-  u.tail<3>() = Rt * c.state.angular_velocity;
+  const Vec6 u = detail::bodyAxesVelocity(c.state);
   if (previous_time_ >= 0 && c.time > previous_time_) acceleration_ = (u - previous_velocity_) / (c.time - previous_time_);
   previous_velocity_ = u;
   previous_time_ = c.time;
