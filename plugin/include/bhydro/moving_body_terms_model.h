@@ -83,8 +83,11 @@ struct MovingBodyTermsOptions {
   double density = 1025.0;          // kg/m^3
   double radiation_omega = 1.0;     // rad/s, the frequency of the radiation velocities (the sea's peak)
   // True when the body has the linear diffraction force (DiffractionModel, wave phase at the
-  // body's current position): its second-order part is then taken back from the motion term.
+  // body's current position): its second-order phase-shift part is then taken back, and its
+  // rotation with roll and pitch added. False: neither (the motion term of phi_D stays).
   bool diffraction_follows_body = true;
+  // True when the body has the radiation memory force: its rotation with roll and pitch is added.
+  bool has_radiation = true;
   Mat6 added_mass_inf = Mat6::Zero();  // kg, kg m, kg m^2: the A(inf) HydroWorld applies, body axes about the CG
   Vec3 phase_origin = Vec3::Zero();    // m, body axes from the CG (as DiffractionModel::setPhaseOrigin)
 };

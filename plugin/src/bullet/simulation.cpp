@@ -401,7 +401,8 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
       options.density = scene.water.density;
       options.radiation_omega = radiationVelocityFrequency(waves, body_axes);
       options.diffraction_follows_body = b.forces.diffraction;
-      if (b.forces.radiation != "none") options.added_mass_inf = fb.addedMassBodyAxes();
+      options.has_radiation = b.forces.radiation != "none";
+      if (options.has_radiation) options.added_mass_inf = fb.addedMassBodyAxes();
       options.phase_origin = phase_origin;
       fb.addForceModel(std::make_unique<MovingBodyTermsModel>(body_axes, waves, options));
     }

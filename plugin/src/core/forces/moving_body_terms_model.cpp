@@ -175,8 +175,11 @@ MovingBodyTerms MovingBodyTermsModel::terms(const ForceContext& c) {
   if (options_.diffraction_follows_body) out.phase_shift = -shift.real();
   // First-order disturbance force on the hull at rest, less the added-mass part HydroWorld
   // already applies in the rotated body axes: F_D + F_R - (-A(inf) dU/dt).
-  const Vec6 force_r = radiation_potential_force_.real() * dU + wp * radiation_potential_force_.imag() * U;
-  const Vec6 first_order = force_d.real() + force_r + options_.added_mass_inf * dU;
+  // Only the forces the body has are rotated.
+  Vec6 first_order = options_.added_mass_inf * dU;
+  if (options_.has_radiation)
+    first_order += radiation_potential_force_.real() * dU + wp * radiation_potential_force_.imag() * U;
+  if (options_.diffraction_follows_body) first_order += force_d.real();
   out.rotation = rotate(alpha_tilt, first_order);
   Vec6 omega_cross_v = Vec6::Zero();
   omega_cross_v.head<3>() = Vec3(U.tail<3>()).cross(Vec3(U.head<3>()));
