@@ -7,6 +7,7 @@
 
 #include "bhydro/mesh_generators.h"
 #include "bhydro/wetted_surface.h"
+#include "../plugin/src/core/waves/wave_kernels.h"  // the reference path, for the ratio
 
 namespace {
 
@@ -36,7 +37,11 @@ WaveField seaWith(int components) {
   return WaveField(s, discretiseIrregularSea(sea, kInfiniteDepth));
 }
 
+// range(2) = 1: the kernels' reference path (issue 2's sine and cosine), for the ratio of the
+// default path against the code it replaced, in the same run.
 void BM_FroudeKrylovSubstep(benchmark::State& state) {
+  const bool reference = state.range(2) != 0;
+  detail::setWaveKernelPath(reference ? detail::WaveKernelPath::kReference : detail::WaveKernelPath::kFast);
   const TriangleMesh hull = cylinderWithTriangles(static_cast<int>(state.range(0)));
   const WaveField sea = seaWith(static_cast<int>(state.range(1)));
   WettedSurfaceIntegrator integrator(hull);
@@ -58,10 +63,16 @@ void BM_FroudeKrylovSubstep(benchmark::State& state) {
       static_cast<double>(hull.triangleCount()), benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert,
       benchmark::Counter::OneK::kIs1000);
   state.counters["wave_evaluations"] = stats.wave_evaluations;
+  // Cost per wave component (the scaling row): the substep's time over the component count.
+  state.counters["us_per_component"] = benchmark::Counter(
+      static_cast<double>(sea.components().size()),
+      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  detail::setWaveKernelPath(detail::WaveKernelPath::kFast);
 }
 
 BENCHMARK(BM_FroudeKrylovSubstep)
-    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {1, 100}})
+    ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {1, 100}, {0}})
+    ->ArgsProduct({{1000}, {10, 30, 100, 300}, {0, 1}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

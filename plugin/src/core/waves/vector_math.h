@@ -48,16 +48,60 @@ inline double expNonPositive(double x) {
   return p * bitsToDouble(static_cast<std::int64_t>(static_cast<std::uint64_t>(biased) << 52));
 }
 
-// sin x and cos x for |x| <= kMaxFastPhase. x = q pi/2 + r with pi/2 split in two 30-bit heads
-// and a tail (Cody & Waite 1980, ch. 8), exact products q P1, q P2 for |q| < 2^23, |r| <= pi/4;
-// sin r and cos r by their Taylor series to degrees 17 and 18 (truncation below 1e-17); the
-// quadrant q mod 4 picks and signs them.
-inline void sinCos(double x, double& s, double& c) {
+// Cody-Waite reduction shared by the versions below: x = q pi/2 + r, |r| <= pi/4, pi/2 split in
+// two 30-bit heads and a tail (Cody & Waite 1980, ch. 8), exact products q P1, q P2 for
+// |q| < 2^23. Returns q.
+inline std::int64_t reduceQuarterPi(double x, double& r) {
   constexpr double k2OverPi = 0.6366197723675814;
   constexpr double kP1 = 1.570796325802803, kP2 = 9.920935791635221e-10, kP3 = 5.170182981794105e-19;
   const std::int64_t qi = nearestInteger(x * k2OverPi);
   const double q = static_cast<double>(qi);
-  const double r = ((x - q * kP1) - q * kP2) - q * kP3;
+  r = ((x - q * kP1) - q * kP2) - q * kP3;
+  return qi;
+}
+
+// sin r and cos r on |r| <= pi/4 by the minimax polynomials of fdlibm's __kernel_sin and
+// __kernel_cos (Sun Microsystems 1993, as in FreeBSD's and musl's libm: k_sin.c, k_cos.c), degree
+// 13 and 14, polynomial error below 2^-58 (checked to 4e-18 in 40-digit arithmetic): two and
+// three multiply-adds fewer than the Taylor series of sinCosTaylor for the same accuracy.
+inline double sinKernel(double r, double r2) {
+  constexpr double S1 = -1.66666666666666324348e-01, S2 = 8.33333333332248946124e-03,
+                   S3 = -1.98412698298579493134e-04, S4 = 2.75573137070700676789e-06,
+                   S5 = -2.50507602534068634195e-08, S6 = 1.58969099521155010221e-10;
+  const double p = S2 + r2 * (S3 + r2 * (S4 + r2 * (S5 + r2 * S6)));
+  return r + r * r2 * (S1 + r2 * p);
+}
+inline double cosKernel(double r2) {
+  constexpr double C1 = 4.16666666666666019037e-02, C2 = -1.38888888888741095749e-03,
+                   C3 = 2.48015872894767294178e-05, C4 = -2.75573143513906633035e-07,
+                   C5 = 2.08757232129817482790e-09, C6 = -1.13596475577881948265e-11;
+  const double p = C1 + r2 * (C2 + r2 * (C3 + r2 * (C4 + r2 * (C5 + r2 * C6))));
+  return 1.0 - 0.5 * r2 + r2 * r2 * p;
+}
+
+// sin x and cos x from sin r, cos r and the quadrant q mod 4 of the reduction:
+// q = 0: (sin r, cos r); 1: (cos r, -sin r); 2: (-sin r, -cos r); 3: (-cos r, sin r).
+inline void applyQuadrant(std::int64_t quadrant, double sin_r, double cos_r, double& s, double& c) {
+  const bool swap = (quadrant & 1) != 0;
+  const double sv = swap ? cos_r : sin_r, cv = swap ? sin_r : cos_r;
+  s = (quadrant == 2 || quadrant == 3) ? -sv : sv;
+  c = (quadrant == 1 || quadrant == 2) ? -cv : cv;
+}
+
+// sin x and cos x for |x| <= kMaxFastPhase: one reduction, both minimax kernels.
+inline void sinCos(double x, double& s, double& c) {
+  double r;
+  const std::int64_t quadrant = reduceQuarterPi(x, r) & 3;
+  const double r2 = r * r;
+  applyQuadrant(quadrant, sinKernel(r, r2), cosKernel(r2), s, c);
+}
+
+// The version of issue 2, kept for the kernels' reference path (WaveKernelPath::kReference):
+// the same reduction, sin r and cos r by their Taylor series to degrees 17 and 18 (truncation
+// below 1e-17).
+inline void sinCosTaylor(double x, double& s, double& c) {
+  double r;
+  const std::int64_t quadrant = reduceQuarterPi(x, r) & 3;
   const double r2 = r * r;
   double ps = 1.0 / 355687428096000.0;  // 1/17!
   ps = ps * r2 - 1.0 / 1307674368000.0;
@@ -77,13 +121,7 @@ inline void sinCos(double x, double& s, double& c) {
   pc = pc * r2 + 1.0 / 720.0;
   pc = pc * r2 - 1.0 / 24.0;
   pc = pc * r2 + 0.5;
-  const double cos_r = 1.0 - r2 * pc;
-  const std::int64_t quadrant = qi & 3;
-  // q = 0: (sin r, cos r); 1: (cos r, -sin r); 2: (-sin r, -cos r); 3: (-cos r, sin r).
-  const bool swap = (quadrant & 1) != 0;
-  const double sv = swap ? cos_r : sin_r, cv = swap ? sin_r : cos_r;
-  s = (quadrant == 2 || quadrant == 3) ? -sv : sv;
-  c = (quadrant == 1 || quadrant == 2) ? -cv : cv;
+  applyQuadrant(quadrant, sin_r, 1.0 - r2 * pc, s, c);
 }
 
 }  // namespace bhydro::detail

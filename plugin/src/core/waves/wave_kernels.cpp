@@ -25,6 +25,7 @@ inline double elevationFrom(const WaveKernelInput& in, const double* __restrict 
 // Phases theta_j = k_j . x - w_j t + phase_j at (x, y), their cosines into c and sines into s.
 // Phases beyond kMaxFastPhase (a very long simulation time or a far-away point) take the
 // library's sin and cos, whose argument reduction is exact for any size.
+template <WaveKernelPath kPath>
 inline void phasesCosSin(const WaveKernelInput& in, double x, double y, double t, double* __restrict c,
                          double* __restrict s) {
   const std::size_t m = in.count;
@@ -41,7 +42,10 @@ inline void phasesCosSin(const WaveKernelInput& in, double x, double y, double t
   }
   if (largest <= kMaxFastPhase) {
 #pragma omp simd
-    for (std::size_t j = 0; j < m; ++j) sinCos(s[j], s[j], c[j]);
+    for (std::size_t j = 0; j < m; ++j) {
+      if constexpr (kPath == WaveKernelPath::kFast) sinCos(s[j], s[j], c[j]);
+      else sinCosTaylor(s[j], s[j], c[j]);
+    }
   } else {
     for (std::size_t j = 0; j < m; ++j) {
       c[j] = std::cos(s[j]);
@@ -50,16 +54,30 @@ inline void phasesCosSin(const WaveKernelInput& in, double x, double y, double t
   }
 }
 
-}  // namespace
+thread_local WaveKernelPath current_path = WaveKernelPath::kFast;
 
-void kernelElevations(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
-                      double* eta_out, double* scratch) {
+template <WaveKernelPath kPath>
+void elevationsOn(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
+                  double* eta_out, double* scratch) {
   double* c = scratch;
   double* s = scratch + in.count;
   for (std::size_t i = 0; i < n; ++i) {
-    phasesCosSin(in, x[i], y[i], t, c, s);
+    phasesCosSin<kPath>(in, x[i], y[i], t, c, s);
     eta_out[i] = elevationFrom(in, c);
   }
+}
+
+}  // namespace
+
+WaveKernelPath waveKernelPath() { return current_path; }
+void setWaveKernelPath(WaveKernelPath path) { current_path = path; }
+
+void kernelElevations(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
+                      double* eta_out, double* scratch) {
+  if (current_path == WaveKernelPath::kReference)
+    elevationsOn<WaveKernelPath::kReference>(in, x, y, n, t, eta_out, scratch);
+  else
+    elevationsOn<WaveKernelPath::kFast>(in, x, y, n, t, eta_out, scratch);
 }
 
 // Velocity potential of each component: Phi_j = (g A_j / w_j) f_j(z) sin(theta_j), with
@@ -100,9 +118,12 @@ void sampleOneDeepWheeler(const WaveKernelInput& in, const double* x, const doub
   }
 }
 
-void kernelSample(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
-                  double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
-                  WaveKinematics* kinematics_out, double* scratch) {
+namespace {
+
+template <WaveKernelPath kPath>
+void sampleOn(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
+              double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
+              WaveKinematics* kinematics_out, double* scratch) {
   const std::size_t m = in.count;
   double* c = scratch;
   double* s = scratch + m;
@@ -124,7 +145,7 @@ void kernelSample(const WaveKernelInput& in, const double* x, const double* y, c
     double eta = 0.0;
     const double zi = z[i];
     if (m > 0) {
-      phasesCosSin(in, x[i], y[i], t, c, s);
+      phasesCosSin<kPath>(in, x[i], y[i], t, c, s);
       eta = elevationFrom(in, c);
     }
     eta_out[i] = eta;
@@ -213,6 +234,17 @@ void kernelSample(const WaveKernelInput& in, const double* x, const double* y, c
       pressure_out[i] = p;
     }
   }
+}
+
+}  // namespace
+
+void kernelSample(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
+                  double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
+                  WaveKinematics* kinematics_out, double* scratch) {
+  if (current_path == WaveKernelPath::kReference)
+    sampleOn<WaveKernelPath::kReference>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
+  else
+    sampleOn<WaveKernelPath::kFast>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
 }
 
 }  // namespace bhydro::detail

@@ -30,6 +30,13 @@ struct WaveKernelInput {
   AboveWaterModel above_water = AboveWaterModel::kWheeler;
 };
 
+// Which sine and cosine the kernels use, per thread: kFast (the default: fdlibm's minimax
+// kernels, vector_math.h sinCos) or kReference (the Taylor series of issue 2, sinCosTaylor), kept
+// so that tests can check the fast path against the evaluation it replaced.
+enum class WaveKernelPath { kFast, kReference };
+WaveKernelPath waveKernelPath();
+void setWaveKernelPath(WaveKernelPath path);
+
 void kernelElevations(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
                       double* eta_out, double* scratch);
 void kernelSample(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,

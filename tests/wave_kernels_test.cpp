@@ -1,0 +1,101 @@
+// The wave kernels' default path (fdlibm's minimax sine and cosine, vector_math.h sinCos) against
+// the reference path it replaced (the Taylor series of issue 2, sinCosTaylor), selected per
+// thread with detail::setWaveKernelPath: issue 13 asks the default force to stay within 1e-6
+// relative of the old exact evaluation. Both are accurate to a few units in the last place, so
+// the forces agree far inside that bound (1e-12 is asserted).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <iostream>
+
+#include "../plugin/src/core/waves/wave_kernels.h"
+#include "bhydro/mesh_generators.h"
+#include "bhydro/wetted_surface.h"
+
+namespace bhydro {
+namespace {
+
+// Runs f on the reference path and restores the default path, even if f throws.
+template <class F>
+auto onReferencePath(F f) {
+  struct Restore {
+    ~Restore() { detail::setWaveKernelPath(detail::WaveKernelPath::kFast); }
+  } restore;
+  detail::setWaveKernelPath(detail::WaveKernelPath::kReference);
+  return f();
+}
+
+// A 100-component directional JONSWAP sea (Hs 1.5 m, Tp 6 s, cos-2s spreading s = 5).
+WaveField directionalSea(double depth, AboveWaterModel above) {
+  WaveFieldSettings s;
+  s.depth = depth;
+  s.above_water = above;
+  IrregularSeaDef sea;
+  sea.spectrum.hs = 1.5;
+  sea.spectrum.tp = 6.0;
+  sea.components = 100;
+  sea.spreading_s = 5.0;
+  return WaveField(s, discretiseIrregularSea(sea, depth));
+}
+
+// A vertical cylinder of 896 triangles (R 1 m, draft 1 m, freeboard 0.5 m), as in
+// bench/froude_krylov_bench.cpp.
+TriangleMesh hull896() {
+  CylinderSpec s;
+  s.circumferential = 32;
+  s.side_submerged = 5;
+  s.side_above = 2;
+  s.bottom_rings = 4;
+  s.deck_rings = 4;
+  return makeVerticalCylinder(s);
+}
+
+double relativeDifference(const Vec3& a, const Vec3& reference) {
+  return (a - reference).norm() / reference.norm();
+}
+
+TEST(WaveKernelsTest, DefaultPathMatchesTheReferenceForceInA100ComponentSea) {
+  const TriangleMesh hull = hull896();
+  double worst = 0.0;
+  for (const double depth : {kInfiniteDepth, 12.0}) {
+    for (const AboveWaterModel above : {AboveWaterModel::kWheeler, AboveWaterModel::kLinearExtrapolation}) {
+      const WaveField sea = directionalSea(depth, above);
+      WettedSurfaceIntegrator fast(hull), reference(hull);
+      WettedSurfaceOptions options;
+      Pose pose;
+      pose.position = Vec3(0.3, -0.2, -0.05);
+      pose.orientation = quaternionFromRollPitchYaw(0.05, -0.03, 0.2);
+      // Several times, among them a late one (large phases, the reduction's range).
+      for (const double t : {0.0, 0.37, 3.1, 47.9, 1234.5, 86400.25}) {
+        const Wrench wf = fast.integrate(pose, sea, t, options);
+        const Wrench wr = onReferencePath([&] { return reference.integrate(pose, sea, t, options); });
+        EXPECT_LT(relativeDifference(wf.force, wr.force), 1e-12) << "t = " << t << ", depth " << depth;
+        EXPECT_LT(relativeDifference(wf.moment, wr.moment), 1e-12) << "t = " << t << ", depth " << depth;
+        EXPECT_GT(wr.force.norm(), 1e4);  // the hull floats: a real force is compared
+        worst = std::max({worst, relativeDifference(wf.force, wr.force), relativeDifference(wf.moment, wr.moment)});
+      }
+    }
+  }
+  std::cout << "largest relative difference of force or moment: " << worst << "\n";
+}
+
+TEST(WaveKernelsTest, DefaultPathMatchesTheReferenceKinematics) {
+  const WaveField sea = directionalSea(20.0, AboveWaterModel::kWheeler);
+  double worst = 0.0;
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 p(37.0 * std::sin(0.3 * i), 11.0 * std::cos(0.7 * i), -0.05 * i);
+    const double t = 0.1 * i;
+    const WaveKinematics kf = sea.kinematics(p, t);
+    const WaveKinematics kr = onReferencePath([&] { return sea.kinematics(p, t); });
+    // Scaled by the sum of amplitudes (eta, m), its g multiple (dPhi/dt) and its velocity bound.
+    const double a = sea.amplitudeBound();
+    worst = std::max({worst, std::abs(kf.elevation - kr.elevation) / a,
+                      std::abs(kf.dphi_dt - kr.dphi_dt) / (kDefaultGravity * a),
+                      (kf.velocity - kr.velocity).norm() / (std::sqrt(kDefaultGravity) * a)});
+  }
+  EXPECT_LT(worst, 1e-14);
+  std::cout << "largest scaled difference of the kinematics: " << worst << "\n";
+}
+
+}  // namespace
+}  // namespace bhydro
