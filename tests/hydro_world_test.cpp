@@ -200,3 +200,72 @@ TEST(HydroWorldTest, AddedMassLargerThanTheBodyIsStableAndSetsThePeriod) {
 
 }  // namespace
 }  // namespace bhydro
+
+#include <sstream>
+#include <string>
+
+#include "bhydro/csv_recorder.h"
+#include "bhydro/scene.h"
+
+namespace bhydro {
+namespace {
+
+// Twelve crates and barrels dropped close together into a 40-component directional sea over a
+// sea bed, so that they splash, collide and stack: the time series as CSV text, with the force
+// models of pass 1 on `threads` threads, and every body's final state to the last bit (the CSV
+// has 10 digits).
+struct CrowdRun {
+  std::string csv;
+  std::vector<double> final_state;
+};
+CrowdRun crowdRun(int threads) {
+  std::ostringstream scene;
+  scene << R"({"water": {"depth": 8}, "dt": 0.0041666666666666666, "duration": 2.0, "threads": )" << threads << R"(,
+    "waves": {"type": "irregular", "hs": 1.0, "tp": 4.5, "components": 40, "spreading": 4, "seed": 7},
+    "static": [{"name": "bed", "shape": "plane", "position": [0, 0, -8]}],
+    "bodies": [)";
+  for (int i = 0; i < 12; ++i) {
+    const double x = 1.1 * (i % 4), y = 1.1 * (i / 4), z = 0.3 + 0.25 * (i % 3);
+    if (i > 0) scene << ",";
+    scene << R"({"name": "b)" << i << R"(", "position": [)" << x << ", " << y << ", " << z << "], ";
+    if (i % 2 == 0)
+      scene << R"("mass": 120, "mesh": {"generator": "box", "length": 0.9, "beam": 0.7, "draft": 0.25, "freeboard": 0.25, "nx": 4, "ny": 3, "nz": 2}})";
+    else
+      scene << R"("mass": 110, "orientation_deg": [90, 0, 30], "mesh": {"generator": "cylinder", "radius": 0.3, "draft": 0.45, "freeboard": 0.45, "circumferential": 16, "side_submerged": 3, "side_above": 3, "bottom_rings": 2, "deck_rings": 2}})";
+  }
+  scene << "]}";
+  Simulation sim(parseScene(scene.str(), "crowd.json"));
+  EXPECT_EQ(sim.hydro().threads(), threads);
+  std::ostringstream csv;
+  CsvRecorder recorder(sim.hydro());
+  recorder.writeHeader(csv);
+  for (int i = 0; i < 480; ++i) {
+    sim.step();
+    recorder.writeRow(csv);
+  }
+  CrowdRun run{csv.str(), {}};
+  for (const auto& b : sim.hydro().bodies()) {
+    const BodyState s = b->state();
+    for (const double v : {s.pose.position.x(), s.pose.position.y(), s.pose.position.z(), s.pose.orientation.w(),
+                           s.pose.orientation.x(), s.pose.orientation.y(), s.pose.orientation.z(),
+                           s.linear_velocity.x(), s.linear_velocity.y(), s.linear_velocity.z(),
+                           s.angular_velocity.x(), s.angular_velocity.y(), s.angular_velocity.z()})
+      run.final_state.push_back(v);
+  }
+  return run;
+}
+
+// Issue 13: the bodies' force models run in parallel, and the run is the same byte for byte on
+// 1, 2 and 4 threads (contacts included: Bullet's step stays on one thread).
+TEST(HydroWorldTest, ParallelForcesGiveTheSameCsvBytesOnOneTwoAndFourThreads) {
+  const CrowdRun one = crowdRun(1);
+  EXPECT_GT(one.csv.size(), 100000u);
+  for (const int threads : {2, 4}) {
+    const CrowdRun many = crowdRun(threads);
+    EXPECT_TRUE(many.csv == one.csv) << threads << " threads: the CSV differs";
+    EXPECT_TRUE(many.final_state == one.final_state) << threads << " threads: a final state differs in its last bits";
+  }
+}
+
+}  // namespace
+}  // namespace bhydro

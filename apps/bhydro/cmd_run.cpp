@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -19,6 +20,7 @@ struct Options {
   std::string scene;
   std::string out;
   std::string duration;  // empty: the scene's
+  int threads = -1;      // threads for the force models; -1: the scene's
 };
 
 // --duration S: a number (inf, nan, negatives and absurd lengths are refused by checkRunLength).
@@ -41,6 +43,8 @@ int run(const Options& o) {
     checkRunLength(scene, d, "--duration");
     scene.duration = d;
   }
+  if (o.threads >= 0) scene.threads = o.threads;
+  if (o.threads < -1) throw Error("--threads must be >= 0 (0: one per hardware thread), got " + std::to_string(o.threads));
   Simulation sim(scene);
   std::ofstream csv;
   if (!o.out.empty()) {
@@ -53,6 +57,7 @@ int run(const Options& o) {
   const long every = scene.output_interval > 0.0 ? std::max(1L, std::lround(scene.output_interval / scene.dt)) : 1L;
   std::vector<BodySummary> summary(sim.hydro().bodies().size());
   const auto t0 = std::chrono::steady_clock::now();
+  const std::clock_t cpu0 = std::clock();  // CPU time of the process, all threads
   for (long i = 0; i < steps; ++i) {
     try {
       sim.step();
@@ -77,10 +82,13 @@ int run(const Options& o) {
     if (csv.is_open() && (i + 1) % every == 0) recorder.writeRow(csv);
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double cpu = static_cast<double>(std::clock() - cpu0) / CLOCKS_PER_SEC;
   std::cout << std::fixed << std::setprecision(3);
   std::cout << "scene " << o.scene << ": " << sim.hydro().bodies().size() << " bodies, " << steps << " steps of "
             << scene.dt << " s, " << scene.duration << " s simulated in " << wall << " s ("
-            << (wall > 0 ? scene.duration / wall : 0.0) << "x real time)\n";
+            << (wall > 0 ? scene.duration / wall : 0.0) << "x real time; " << sim.hydro().threads()
+            << " threads, " << cpu << " s of CPU, " << (cpu > 0 ? scene.duration / cpu : 0.0)
+            << " simulated s per CPU s)\n";
   const double r2d = 180.0 / kPi;
   for (std::size_t b = 0; b < summary.size(); ++b) {
     const auto& body = *sim.hydro().bodies()[b];
@@ -104,6 +112,9 @@ const bool registered = registerCommand({"run", "Run a scene and write its time 
                                            app.add_option("scene", o->scene, "Scene JSON file")->required();
                                            app.add_option("--out", o->out, "CSV output file");
                                            app.add_option("--duration", o->duration, "Override the duration, s");
+                                           app.add_option("--threads", o->threads,
+                                                          "Threads for the bodies' force models (0: one per "
+                                                          "hardware thread; default: the scene's)");
                                            return [o] { return run(*o); };
                                          }});
 

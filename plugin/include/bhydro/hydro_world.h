@@ -107,6 +107,8 @@ struct FloatingBodyDef {
   PressureTerms pressure_terms;        // its terms
 };
 
+class ThreadPool;
+
 class HydroWorld {
  public:
   // Attaches to `world` (which it does not own) through its internal pre- and post-tick
@@ -168,10 +170,17 @@ class HydroWorld {
   void setRuntimeLimits(const RuntimeLimits& limits) { limits_ = limits; }
   const RuntimeLimits& runtimeLimits() const { return limits_; }
 
+  // Threads that compute the bodies' force models in each substep (Bullet's own step stays on
+  // the calling thread): 0 = one per hardware thread (the default), 1 = the calling thread
+  // alone. The results are bitwise the same for any count (docs/performance.md, "Many bodies").
+  void setThreads(int threads);
+  int threads() const { return threads_; }
+
  private:
   static void preTick(btDynamicsWorld* world, double dt);
   static void postTick(btDynamicsWorld* world, double dt);
   void applyForces(double dt);
+  void computeBodyForces(std::size_t index, double dt, BodyState& state, Wrench& total, std::string& error);
   ForceContext contextFor(const FloatingBody& body, double dt) const;  // at the current time
   Wrench addedMassCorrection(const FloatingBody& body, const BodyState& state, const Wrench& forces) const;
   // The runtime limits on one body's state and total wrench; sets error_ when one is exceeded.
@@ -196,6 +205,8 @@ class HydroWorld {
   RuntimeLimits limits_;
   std::function<void(const HydroWorld&)> observer_;
   std::vector<std::unique_ptr<BodyCoupling>> couplings_;
+  int threads_ = 0;                    // resolved in the constructor
+  std::unique_ptr<ThreadPool> pool_;   // started at the first substep that uses it
 };
 
 }  // namespace bhydro

@@ -193,6 +193,7 @@ struct SceneDef {
   double dt = 0.01;                      // s, Bullet substep
   double duration = 10.0;                // s
   double output_interval = 0.0;          // s, CSV row spacing (0: every step)
+  int threads = 0;                       // threads for the bodies' force models (0: one per hardware thread)
   Vec3 gravity = Vec3(0, 0, -kDefaultGravity);
   Vec3 current = Vec3::Zero();           // m/s, uniform current (drag is relative to it)
   Vec3 wind = Vec3::Zero();              // m/s, wind velocity

@@ -12,6 +12,7 @@
 #include "bullet_conversions.h"
 #include "bhydro/error.h"
 #include "bhydro/froude_krylov_model.h"
+#include "bhydro/thread_pool.h"
 
 namespace bhydro {
 namespace {
@@ -58,7 +59,8 @@ void FloatingBody::addForceModel(std::unique_ptr<ForceModel> model) {
   models_.push_back(std::move(model));
 }
 
-HydroWorld::HydroWorld(btDiscreteDynamicsWorld* world, WaveField waves) : world_(world), waves_(std::move(waves)) {
+HydroWorld::HydroWorld(btDiscreteDynamicsWorld* world, WaveField waves)
+    : world_(world), waves_(std::move(waves)), threads_(ThreadPool::resolveThreadCount(0)) {
   if (!world_) throw Error("HydroWorld needs a Bullet dynamics world");
   world_->setInternalTickCallback(&HydroWorld::preTick, this, true);
   world_->setInternalTickCallback(&HydroWorld::postTick, this, false);
@@ -253,45 +255,77 @@ Wrench HydroWorld::addedMassCorrection(const FloatingBody& b, const BodyState& s
   return w;
 }
 
+// One body's force models at the state of the substep's start: its state into states[i], the
+// sum of its wrenches into totals[i], each model's into its last_wrenches_; a message into
+// error (and the body's remaining models skipped) when the state or a wrench is non-finite.
+// Touches nothing but body i's own models and these three slots, so that bodies can run on
+// any threads with the same results.
+void HydroWorld::computeBodyForces(std::size_t i, double dt, BodyState& state, Wrench& total, std::string& error) {
+  FloatingBody* b = bodies_[i].get();
+  const ForceContext c = contextFor(*b, dt);
+  state = c.state;
+  if (!c.state.pose.position.allFinite() || !c.state.pose.orientation.coeffs().allFinite() ||
+      !c.state.linear_velocity.allFinite() || !c.state.angular_velocity.allFinite()) {
+    std::ostringstream s;
+    s << "body '" << b->name() << "' has a non-finite position or velocity at t = " << time_
+      << " s (the step dt = " << dt << " s may be unstable for it)";
+    error = s.str();
+    return;
+  }
+  b->last_wrenches_.clear();
+  for (auto& m : b->models_) {
+    const Wrench w = m->compute(c);
+    if (!w.force.allFinite() || !w.moment.allFinite()) {
+      std::ostringstream s;
+      s << "body '" << b->name() << "': force component '" << m->name() << "' became non-finite at t = " << time_
+        << " s (the body state is non-finite or the step dt = " << dt << " s is unstable)";
+      error = s.str();
+      return;
+    }
+    total += w;
+    bool merged = false;
+    for (auto& [name, sum] : b->last_wrenches_)
+      if (name == m->name()) {
+        sum += w;
+        merged = true;
+      }
+    if (!merged) b->last_wrenches_.emplace_back(m->name(), w);
+  }
+}
+
+void HydroWorld::setThreads(int threads) {
+  threads_ = ThreadPool::resolveThreadCount(threads);
+  pool_.reset();  // started again, with the new count, at the next parallel substep
+}
+
 void HydroWorld::applyForces(double dt) {
   if (!error_.empty()) return;
   // Pass 1: every body's force models at the state of the substep's start (no impulse applied
-  // yet, so couplings between bodies see one consistent state).
-  std::vector<Wrench> totals(bodies_.size());
-  std::vector<BodyState> states(bodies_.size());
-  for (std::size_t i = 0; i < bodies_.size(); ++i) {
-    FloatingBody* b = bodies_[i].get();
-    const ForceContext c = contextFor(*b, dt);
-    states[i] = c.state;
-    if (!c.state.pose.position.allFinite() || !c.state.pose.orientation.coeffs().allFinite() ||
-        !c.state.linear_velocity.allFinite() || !c.state.angular_velocity.allFinite()) {
-      std::ostringstream s;
-      s << "body '" << b->name() << "' has a non-finite position or velocity at t = " << time_
-        << " s (the step dt = " << dt << " s may be unstable for it)";
-      error_ = s.str();
-      return;
-    }
-    Wrench& total = totals[i];
-    b->last_wrenches_.clear();
-    for (auto& m : b->models_) {
-      const Wrench w = m->compute(c);
-      if (!w.force.allFinite() || !w.moment.allFinite()) {
-        std::ostringstream s;
-        s << "body '" << b->name() << "': force component '" << m->name() << "' became non-finite at t = " << time_
-          << " s (the body state is non-finite or the step dt = " << dt << " s is unstable)";
-        error_ = s.str();
-        return;
-      }
-      total += w;
-      bool merged = false;
-      for (auto& [name, sum] : b->last_wrenches_)
-        if (name == m->name()) {
-          sum += w;
-          merged = true;
-        }
-      if (!merged) b->last_wrenches_.emplace_back(m->name(), w);
+  // yet, so couplings between bodies see one consistent state). The bodies are independent here
+  // and run on the pool's threads (issue 13), each writing only its own slots: the result is
+  // bitwise the same for any number of threads. Joints are the exception: both bodies' power
+  // take-off models read one lazy evaluation of their joint, so with joints pass 1 stays on
+  // this thread.
+  const std::size_t n = bodies_.size();
+  std::vector<Wrench> totals(n);
+  std::vector<BodyState> states(n);
+  std::vector<std::string> errors(n);
+  const bool parallel = threads_ > 1 && n > 1 && couplings_.empty();
+  if (parallel) {
+    if (!pool_) pool_ = std::make_unique<ThreadPool>(threads_);
+    pool_->forEach(n, [&](std::size_t i) { computeBodyForces(i, dt, states[i], totals[i], errors[i]); });
+  } else {
+    for (std::size_t i = 0; i < n; ++i) {
+      computeBodyForces(i, dt, states[i], totals[i], errors[i]);
+      if (!errors[i].empty()) break;
     }
   }
+  // The first body's error, in body order, as one thread would have stopped at it.
+  for (const std::string& e : errors)
+    if (!e.empty()) {
+      error_ = e;
+      return;
+    }
   // Pass 2: the implicit added mass, per body or across the bodies of a coupled group.
   std::vector<Wrench> corrections(bodies_.size());
   std::vector<bool> corrected(bodies_.size(), false);

@@ -748,7 +748,7 @@ static SceneDef parseSceneJson(const std::string& text, const std::string& sourc
   scene.source = source;
   const Field f(root, "", scene.source);
   f.allowOnly({"water", "waves", "bodies", "static", "dt", "duration", "output_interval", "gravity", "current",
-               "wind", "comment", "render", "joints"});
+               "wind", "comment", "render", "joints", "threads"});
   if (f.has("water")) {
     const Field w = f["water"];
     w.allowOnly({"density", "depth", "gravity"});
@@ -794,6 +794,7 @@ static SceneDef parseSceneJson(const std::string& text, const std::string& sourc
   if (f.has("dt")) scene.dt = f["dt"].positive();
   if (f.has("duration")) scene.duration = f["duration"].positive();
   if (f.has("output_interval")) scene.output_interval = f["output_interval"].nonNegative();
+  if (f.has("threads")) scene.threads = f["threads"].integer(0, 1024);
   if (f.has("render")) {
     scene.render = parseRender(f["render"]);
     const auto known_body = [&](const std::string& name) {

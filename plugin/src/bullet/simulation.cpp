@@ -550,6 +550,7 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
   world_ = std::make_unique<btDiscreteDynamicsWorld>(dispatcher_.get(), broadphase_.get(), solver_.get(), config_.get());
   world_->setGravity(toBullet(scene_.gravity));
   hydro_ = std::make_unique<HydroWorld>(world_.get(), makeWaveField(scene_));
+  hydro_->setThreads(scene_.threads);
 
   for (const auto& b : scene_.bodies) {
     const std::string where = "scene '" + scene_.source + "': body '" + b.name + "'";
