@@ -1,5 +1,5 @@
 // Many bodies (issue 13, target 2): the fleet demo's bodies (demos/fleet.h: crates, barrels and
-// small Wigley hulls of 600-750 triangles, nonlinear hydrostatics + Froude-Krylov, drag, Bullet
+// small Wigley hulls of 650-970 triangles, nonlinear hydrostatics + Froude-Krylov, drag, Bullet
 // contacts) in its 100-component directional sea at 240 Hz, 10, 100 and 1000 of them, the
 // force models on 1 or 2 threads. One iteration is one substep of the whole simulation
 // (force models, Bullet's step, the runtime checks); us_per_body is the substep's time over the

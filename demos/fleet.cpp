@@ -1,4 +1,4 @@
-// fleet: 260 crates, barrels and small hulls (500-900 triangles each, the generators' meshes)
+// fleet: 260 crates, barrels and small hulls (650-970 triangles each, the generators' meshes)
 // in rows in a 100-component directional sea at 240 Hz, drifting into each other: the scene of
 // issue 13's many-bodies target (5x real time on 2 cores), measured with `bhydro run`
 // (docs/performance.md, "Many bodies").
@@ -25,14 +25,14 @@ json fleetBody(int index, int kind, double x, double y) {
             {"damping", {{"linear", 0.05}, {"angular", 0.2}}},
             {"friction", 0.6},
             {"restitution", 0.05}};
-  if (kind == 0) {  // crate: 1.2 x 1.0 x 0.8 m, half immersed (752 triangles)
+  if (kind == 0) {  // crate: 1.2 x 1.0 x 0.8 m, half immersed (968 triangles)
     b["name"] = "crate" + std::to_string(index);
     b["mesh"] = {{"generator", "box"}, {"length", 1.2}, {"beam", 1.0}, {"draft", 0.4}, {"freeboard", 0.4},
                  {"nx", 10}, {"ny", 8}, {"nz", 6}};
     b["mass"] = 1.2 * 1.0 * 0.4 * 1025.0;
     b["orientation_deg"] = vec3(0.0, 0.0, yaw);
     b["color"] = vec3(0.72, 0.52, 0.30);
-  } else if (kind == 1) {  // barrel on its side: R 0.35 m, 1 m long, half immersed (600 triangles)
+  } else if (kind == 1) {  // barrel on its side: R 0.35 m, 1 m long, half immersed (~650 triangles)
     b["name"] = "barrel" + std::to_string(index);
     b["mesh"] = {{"generator", "cylinder"}, {"radius", 0.35}, {"draft", 0.5}, {"freeboard", 0.5},
                  {"circumferential", 20}, {"side_submerged", 5}, {"side_above", 5}, {"bottom_rings", 3},

@@ -6,7 +6,7 @@
 
 namespace bhydro::demos {
 
-// `bodies` crates, barrels and small Wigley hulls (500-900 triangles each) in rows, in a
+// `bodies` crates, barrels and small Wigley hulls (650-970 triangles each) in rows, in a
 // 100-component directional sea at 240 Hz, over a sea bed.
 nlohmann::json fleetScene(int bodies);
 
