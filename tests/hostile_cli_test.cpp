@@ -58,6 +58,8 @@ TEST(HostileCliTest, WorkWithoutBoundsIsRefusedBeforeItStarts) {
   expectFails(runCli("run " + scene(dir, "") + " --duration 1e30"), {"--duration 1e+30 s", "steps"});
   expectFails(runCli("run " + scene(dir, "") + " --duration -5"), {"--duration", "positive", "got -5"});
   expectFails(runCli("run " + scene(dir, "") + " --duration soon"), {"--duration", "'soon' is not a number"});
+  expectFails(runCli("run " + scene(dir, "") + " --threads -2"), {"--threads", "'-2' is not an integer in [0, 1024]"});
+  expectFails(runCli("run " + scene(dir, "") + " --threads many"), {"--threads", "'many'"});
   // A sphere of 30000 triangles has 15000 immersed panels: refused with the memory they need.
   ASSERT_EQ(runCli("mesh generate sphere --set n_lat=150 --set n_lon=100 --out " + dir + "/fine.obj").exit_code, 0);
   expectFails(runCli("bem " + dir + "/fine.obj --cg 0,0,0 --omega 1:2:3 --out " + dir + "/d.json --quiet"),

@@ -178,6 +178,8 @@ TEST(HostileInputTest, SceneFieldsOutOfRangeAreNamed) {
   expectErrorWith(parse(sceneText(R"(, "velocity": [0, 0, 1e200])")), {"bodies[0].velocity", "limit of 1000 m/s"});
   expectErrorWith(parse(sceneText("", R"(, "duration": 1e30)")), {"h.json", "duration 1e+30 s", "limit of 1e+08 steps"});
   expectErrorWith(parse(sceneText("", R"(, "duration": -5)")), {"h.json", "duration must be positive"});
+  expectErrorWith(parse(sceneText("", R"(, "threads": -1)")), {"h.json", "threads", "must be in [0, 1024]"});
+  expectErrorWith(parse(sceneText("", R"(, "threads": 2.5)")), {"h.json", "threads", "must be an integer"});
   // A 1e6 m wave and one of H / lambda = 2: beyond breaking (a 4 s wave is 24.98 m long).
   expectErrorWith(parse(sceneText("", R"(, "waves": {"type": "regular", "amplitude": 1e6, "period": 4})")),
                   {"waves", "breaking limit 1/7"});

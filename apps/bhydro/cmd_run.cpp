@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <ctime>
 #include <fstream>
 #include <iomanip>
@@ -20,8 +21,17 @@ struct Options {
   std::string scene;
   std::string out;
   std::string duration;  // empty: the scene's
-  int threads = -1;      // threads for the force models; -1: the scene's
+  std::string threads;   // threads for the force models; empty: the scene's
 };
+
+// --threads N: an integer in [0, 1024] (0: one per hardware thread), as the scene key.
+int parseThreads(const std::string& text) {
+  char* end = nullptr;
+  const long v = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || *end != '\0' || v < 0 || v > 1024)
+    throw Error("--threads: '" + text + "' is not an integer in [0, 1024] (0: one per hardware thread)");
+  return static_cast<int>(v);
+}
 
 // --duration S: a number (inf, nan, negatives and absurd lengths are refused by checkRunLength).
 double parseDuration(const std::string& text) {
@@ -43,8 +53,7 @@ int run(const Options& o) {
     checkRunLength(scene, d, "--duration");
     scene.duration = d;
   }
-  if (o.threads >= 0) scene.threads = o.threads;
-  if (o.threads < -1) throw Error("--threads must be >= 0 (0: one per hardware thread), got " + std::to_string(o.threads));
+  if (!o.threads.empty()) scene.threads = parseThreads(o.threads);
   Simulation sim(scene);
   std::ofstream csv;
   if (!o.out.empty()) {
