@@ -647,6 +647,7 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
   const std::map<std::string, std::vector<std::size_t>> coupled_groups = coupledGroups(scene_);
   std::set<std::size_t> coupled_bodies;
   for (const auto& group : coupled_groups) coupled_bodies.insert(group.second.begin(), group.second.end());
+  hydro_->setThreads(scene_.threads);
 
   for (const auto& b : scene_.bodies) {
     const std::string where = "scene '" + scene_.source + "': body '" + b.name + "'";
