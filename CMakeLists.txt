@@ -5,7 +5,8 @@ project(BulletHydro VERSION 0.1.0 LANGUAGES C CXX)
 # Targets:
 #   BulletHydro::bhydro_core  physics core (meshes, waves, clipping, BEM), no Bullet, no rendering
 #   BulletHydro::bhydro       the Bullet adapter (HydroWorld, scenes), built on Bullet's float64 build
-#   bhydro_render             off-screen renderer (OSMesa), optional
+#   bhydro_render             off-screen renderer (OSMesa), optional: draws frame descriptions, no Bullet
+#   bhydro_render_capture     frames from a Simulation or a recorded run, glTF export (render_capture/)
 #   bhydro                    the command-line program
 
 set(CMAKE_CXX_STANDARD 17)
@@ -31,6 +32,7 @@ include(BulletHydroSanitizers)
 add_subdirectory(plugin)
 if(BHYDRO_BUILD_RENDER)
   add_subdirectory(render)
+  add_subdirectory(render_capture)
 endif()
 add_subdirectory(demos)
 add_subdirectory(apps)

@@ -11,6 +11,7 @@
 #include "bhydro_render/camera.h"
 #include "bhydro_render/overlay.h"
 #include "bhydro_render/scene_renderer.h"
+#include "bhydro_render_capture/frame_capture.h"
 #include "demo_registry.h"
 
 namespace {
@@ -21,6 +22,8 @@ struct Harbour {
   std::unique_ptr<Simulation> sim;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::CameraRig> rig;
+  std::shared_ptr<const render::SceneLook> look;
+  render::Frame frame() const { return render::captureFrame(*sim, look); }
   explicit Harbour(int w, int h, int samples) {
     const SceneDef scene = demos::loadDemoScene(*demos::findDemo("harbour"));
     sim = std::make_unique<Simulation>(scene);
@@ -31,9 +34,11 @@ struct Harbour {
     s.samples = samples;
     s.sun_elevation_deg = scene.render.sun_elevation_deg;
     s.sun_azimuth_deg = scene.render.sun_azimuth_deg;
-    renderer = std::make_unique<render::SceneRenderer>(*sim, s);
-    rig = std::make_unique<render::CameraRig>(scene.render.camera, *sim);
-    renderer->render(rig->update(*sim, 0.0));  // shaders compiled (llvmpipe JIT) before timing
+    look = render::captureLook(*sim);
+    renderer = std::make_unique<render::SceneRenderer>(look, s);
+    rig = std::make_unique<render::CameraRig>(scene.render.camera, *look);
+    const render::Frame f = frame();
+    renderer->render(f, rig->update(f, 0.0));  // shaders compiled (llvmpipe JIT) before timing
   }
 };
 
@@ -44,9 +49,10 @@ double processCpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
 
 void BM_HarbourDrawOnly(benchmark::State& state) {
   Harbour h(int(state.range(0)), int(state.range(1)), int(state.range(2)));
-  const render::Camera cam = h.rig->update(*h.sim, 1.0 / 30);
+  const render::Frame frame = h.frame();
+  const render::Camera cam = h.rig->update(frame, 1.0 / 30);
   const double c0 = processCpuSeconds();
-  for (auto _ : state) benchmark::DoNotOptimize(h.renderer->render(cam).rgb.data());
+  for (auto _ : state) benchmark::DoNotOptimize(h.renderer->render(frame, cam).rgb.data());
   state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
   state.counters["cpu_ms_per_frame"] = 1000.0 * (processCpuSeconds() - c0) / double(state.iterations());
 }
@@ -60,7 +66,8 @@ void BM_HarbourFrameLoop(benchmark::State& state) {
   const double c0 = processCpuSeconds();
   for (auto _ : state) {
     for (int i = 0; i < steps; ++i) h.sim->step();
-    render::Image im = h.renderer->render(h.rig->update(*h.sim, frame_dt));
+    const render::Frame frame = h.frame();
+    render::Image im = h.renderer->render(frame, h.rig->update(frame, frame_dt));
     render::drawText(im, 10, 10, "t", {255, 255, 255});
     benchmark::DoNotOptimize(im.rgb.data());
   }

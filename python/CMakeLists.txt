@@ -32,7 +32,7 @@ file(GLOB BHYDRO_PYTHON_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 pybind11_add_module(bhydro_python MODULE NO_EXTRAS ${BHYDRO_PYTHON_SOURCES})
 target_link_libraries(bhydro_python PRIVATE bhydro nlohmann_json::nlohmann_json)
 if(TARGET bhydro_render)
-  target_link_libraries(bhydro_python PRIVATE bhydro_render)
+  target_link_libraries(bhydro_python PRIVATE bhydro_render_capture)
   target_compile_definitions(bhydro_python PRIVATE BHYDRO_HAVE_RENDER=1)
 endif()
 target_compile_options(bhydro_python PRIVATE -Wall -Wextra)
@@ -57,7 +57,7 @@ set_target_properties(bhydro_python PROPERTIES INSTALL_RPATH "$ORIGIN/${BHYDRO_P
 install(TARGETS bhydro_python LIBRARY DESTINATION ${BHYDRO_PYTHON_INSTALL_DIR}/bhydro)
 install(FILES ${BHYDRO_PYTHON_FILES} DESTINATION ${BHYDRO_PYTHON_INSTALL_DIR}/bhydro)
 if(TARGET bhydro_render)
-  install(TARGETS bhydro_render LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS bhydro_render bhydro_render_capture LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 endif()
 
 # pytest (python/tests) against the built `bhydro` program; skipped (77) without pytest.

@@ -8,5 +8,7 @@ file(GLOB BHYDRO_RENDER_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sr
 add_library(bhydro_render SHARED ${BHYDRO_RENDER_SOURCES})
 target_include_directories(bhydro_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${STB_INCLUDE_DIR})
-target_link_libraries(bhydro_render PUBLIC bhydro PRIVATE PkgConfig::OSMESA)
+# The physics core only, never Bullet (bhydro): the renderer draws frame descriptions
+# (bhydro_render/frame.h); render_capture/ builds them from a Simulation.
+target_link_libraries(bhydro_render PUBLIC bhydro_core PRIVATE PkgConfig::OSMESA)
 target_compile_options(bhydro_render PRIVATE -Wall -Wextra)

@@ -9,6 +9,7 @@
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
 #include "bhydro_render/clip_renderer.h"
+#include "bhydro_render_capture/clip_sources.h"
 #include "bhydro_render/overlay.h"
 #include "bhydro_render/progress_bar.h"
 #include "bhydro_render/video_writer.h"
@@ -121,10 +122,11 @@ TEST(RenderClip, BadOutputsAreErrors) {
 
 TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   Simulation sim(smallScene());
-  TraceOverlay traces(sim.scene().render.traces, sim, 0.0);
+  const auto look = captureLook(sim);
+  TraceOverlay traces(sim.scene().render.traces, *look, 0.0);
   for (int i = 0; i < 50; ++i) {
     sim.step();
-    traces.record(sim);
+    traces.record(captureFrame(sim, look));
   }
   ASSERT_EQ(traces.traces().size(), 1u);
   EXPECT_EQ(traces.traces()[0].v.size(), 50u);
@@ -141,8 +143,8 @@ TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   EXPECT_EQ(lit(0, 0, 320, 100), 0);     // nothing in the upper part
   EXPECT_EQ(lit(200, 0, 320, 240), 0);   // nor on the right
   // An unknown quantity or body is an error.
-  EXPECT_THROW(TraceOverlay({{"ball", "speed"}}, sim, 0.0), Error);
-  EXPECT_THROW(TraceOverlay({{"nobody", "heave"}}, sim, 0.0), Error);
+  EXPECT_THROW(TraceOverlay({{"ball", "speed"}}, *look, 0.0), Error);
+  EXPECT_THROW(TraceOverlay({{"nobody", "heave"}}, *look, 0.0), Error);
 }
 
 TEST(RenderClip, ProgressLineShowsRateAndTimeLeft) {

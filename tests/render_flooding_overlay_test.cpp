@@ -9,6 +9,7 @@
 #include "bhydro/scene.h"
 #include "bhydro_render/camera.h"
 #include "bhydro_render/scene_renderer.h"
+#include "bhydro_render_capture/frame_capture.h"
 
 namespace bhydro::render {
 namespace {
@@ -88,8 +89,9 @@ Image frame(const SceneDef& scene, const Camera& cam) {
   RenderSettings s;
   s.width = kW;
   s.height = kH;
-  SceneRenderer renderer(sim, s);
-  return renderer.render(cam);
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
+  return renderer.render(captureFrame(sim, look), cam);
 }
 
 TEST(RenderFloodingOverlay, CompartmentWaterShowsWhereTheCompartmentIs) {

@@ -9,6 +9,7 @@
 #include "bhydro/scene.h"
 #include "bhydro_render/camera.h"
 #include "bhydro_render/scene_renderer.h"
+#include "bhydro_render_capture/frame_capture.h"
 #include "test_support.h"
 
 namespace bhydro::render {
@@ -60,8 +61,9 @@ TEST(RenderFrame, SkyAboveWaterBelow) {
   RenderSettings s;
   s.width = kW;
   s.height = kH;
-  SceneRenderer renderer(sim, s);
-  const Image im = renderer.render(sideCamera());
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
+  const Image im = renderer.render(captureFrame(sim, look), sideCamera());
   ASSERT_EQ(im.width, kW);
   ASSERT_EQ(im.height, kH);
   // The horizon of this camera (looking about 10 degrees down, 45 degree field of view) lies
@@ -86,9 +88,10 @@ TEST(RenderFrame, BodySilhouetteWhereProjected) {
   RenderSettings s;
   s.width = kW;
   s.height = kH;
-  SceneRenderer renderer(sim, s);
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
   const Camera cam = sideCamera();
-  const Image im = renderer.render(cam);
+  const Image im = renderer.render(captureFrame(sim, look), cam);
   const Vec3 cg = sim.hydro().bodies()[0]->state().pose.position;
   // A point on the box's dry side facing the camera (the -x face, 0.25 m above calm water).
   Eigen::Vector2d p;
@@ -117,11 +120,12 @@ TEST(RenderFrame, PressureViewColoursHullByDepth) {
   s.width = kW;
   s.height = kH;
   s.pressure_view = true;
-  SceneRenderer renderer(sim, s);
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
   Camera cam;
   cam.eye = Vec3(0.0, -6.0, 5.0);
   cam.target = Vec3(0.0, 0.0, -0.3);
-  const Image im = renderer.render(cam);
+  const Image im = renderer.render(captureFrame(sim, look), cam);
   EXPECT_GT(renderer.lastPressureScale(), 0.8 * 1025 * 9.81 * 0.5);  // about rho g T at the keel
   const Vec3 cg = sim.hydro().bodies()[0]->state().pose.position;
   Eigen::Vector2d deep, shallow, dry;
@@ -174,15 +178,19 @@ TEST(RenderFrame, RenderingNeverChangesThePhysics) {
     s.width = 64;
     s.height = 48;
     s.pressure_view = true;
-    SceneRenderer renderer(sim, s);
+    const auto look = captureLook(sim);
+    SceneRenderer renderer(look, s);
     CameraDef cd;
     cd.mode = "follow";
     cd.body = "a";
-    CameraRig rig(cd, sim);
+    CameraRig rig(cd, *look);
     for (int i = 0; i < steps; ++i) {
       sim.step();
       for (const auto& b : sim.hydro().bodies()) drawn.push_back(b->state().pose.position);
-      if (i % 25 == 0) renderer.render(rig.update(sim, 0.25));
+      if (i % 25 == 0) {
+        const Frame frame = captureFrame(sim, look);
+        renderer.render(frame, rig.update(frame, 0.25));
+      }
     }
   }
   ASSERT_EQ(plain.size(), drawn.size());
@@ -206,11 +214,12 @@ TEST(RenderFrame, CameraProjectsTheTargetToTheCentre) {
 
 TEST(CameraRig, FixedOrbitAndFollow) {
   Simulation sim(boxScene());
+  const auto look = captureLook(sim);
   CameraDef fixed;
   fixed.mode = "fixed";
   fixed.position = Vec3(-10, 0, 3);
   fixed.target = Vec3(0, 0, 1);
-  const Camera f = CameraRig(fixed, sim).update(sim, 0.1);
+  const Camera f = CameraRig(fixed, *look).update(captureFrame(sim, look), 0.1);
   EXPECT_EQ(f.eye, fixed.position);
   EXPECT_EQ(f.target, fixed.target);
 
@@ -221,11 +230,11 @@ TEST(CameraRig, FixedOrbitAndFollow) {
   orbit.height = 5;
   orbit.period_s = 8.0;
   orbit.start_deg = 0.0;
-  CameraRig orbit_rig(orbit, sim);
-  const Camera o0 = orbit_rig.update(sim, 0.0);
+  CameraRig orbit_rig(orbit, *look);
+  const Camera o0 = orbit_rig.update(captureFrame(sim, look), 0.0);
   EXPECT_NEAR((o0.eye - Vec3(21, 2, 5)).norm(), 0.0, 1e-9);
   for (int i = 0; i < 200; ++i) sim.step();  // 2 s: a quarter turn
-  const Camera o1 = orbit_rig.update(sim, 2.0);
+  const Camera o1 = orbit_rig.update(captureFrame(sim, look), 2.0);
   EXPECT_NEAR((o1.eye - Vec3(1, 22, 5)).norm(), 0.0, 1e-6);
 
   CameraDef follow;
@@ -233,9 +242,9 @@ TEST(CameraRig, FixedOrbitAndFollow) {
   follow.body = "box";
   follow.offset = Vec3(-10, 0, 4);
   follow.smoothing_s = 0.5;
-  CameraRig follow_rig(follow, sim);
+  CameraRig follow_rig(follow, *look);
   const Vec3 cg = sim.hydro().bodies()[0]->state().pose.position;
-  const Camera c0 = follow_rig.update(sim, 0.0);
+  const Camera c0 = follow_rig.update(captureFrame(sim, look), 0.0);
   EXPECT_NEAR((c0.target - cg).norm(), 0.0, 1e-9);
   EXPECT_NEAR((c0.eye - cg).norm(), follow.offset.norm(), 0.2);  // behind the box's heading
   EXPECT_THROW(CameraRig([] {
@@ -243,7 +252,7 @@ TEST(CameraRig, FixedOrbitAndFollow) {
                  d.mode = "follow";
                  d.body = "nobody";
                  return d;
-               }(), sim),
+               }(), *look),
                Error);
 }
 
@@ -252,7 +261,7 @@ TEST(RenderFrame, RejectsAbsurdSizes) {
   RenderSettings s;
   s.width = 4;
   s.height = 4;
-  EXPECT_THROW({ SceneRenderer r(sim, s); }, Error);
+  EXPECT_THROW({ SceneRenderer r(captureLook(sim), s); }, Error);
 }
 
 }  // namespace

@@ -1,14 +1,16 @@
 // bhydro render (SCENE.json | --demo NAME) --out FILE.(mp4|gif|png) [--width W --height H --fps F
 // --duration S --start S --camera fixed|orbit|follow --pressure --samples N --quiet]
+// bhydro render --replay RUN.csv --scene SCENE.json --out FILE.(mp4|gif|png) [same options]
 // Films a scene off-screen (docs/rendering.md). Physics steps at the scene's dt; frames sample
-// it every 1/fps of simulated time. A .png is one still of the state at the end.
+// it every 1/fps of simulated time. A .png is one still of the state at the end. With --replay
+// the frames come from a recorded run (the CSV of bhydro run) instead, without simulating.
 #if defined(BHYDRO_HAVE_RENDER)
 #include <iomanip>
 #include <iostream>
 
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
-#include "bhydro_render/clip_renderer.h"
+#include "bhydro_render_capture/clip_sources.h"
 #include "command_registry.h"
 #if defined(BHYDRO_HAVE_DEMOS)
 #include "demo_registry.h"
@@ -20,6 +22,7 @@ namespace {
 struct Options {
   std::string scene;
   std::string demo;
+  std::string replay;
   render::ClipOptions clip;
   bool pressure = false;
   bool quiet = false;
@@ -37,6 +40,7 @@ int run(Options& o) {
       throw Error("render: there is no demo '" + o.demo + "' (demos: " + names + ")");
     }
     scene = demos::loadDemoScene(*demo);
+    if (scene.render.title.empty()) scene.render.title = demo->name;  // not the source "demo 'NAME'"
 #else
     throw Error("render --demo: this build has no demos");
 #endif
@@ -46,7 +50,16 @@ int run(Options& o) {
   if (o.pressure) o.clip.pressure_view = true;
   o.clip.progress = !o.quiet;
   Simulation sim(scene);
-  const render::ClipReport r = render::renderClip(sim, o.clip);
+  render::ClipReport r;
+  if (!o.replay.empty()) {
+    if (o.pressure) throw Error("render --replay: a recorded run has no pressures; --pressure needs a live render");
+    o.clip.pressure_view = false;  // the scene's pressure view too: a CSV holds no pressures
+    const render::RunRecording run =
+        render::readRunCsv(o.replay, *render::captureLook(sim), render::replayChannels(sim));
+    r = render::renderReplay(sim, run, o.clip);
+  } else {
+    r = render::renderClip(sim, o.clip);
+  }
   const double fps = r.wall_s > 0 ? r.frames / r.wall_s : 0.0;
   std::cout << std::fixed << std::setprecision(2) << "wrote " << o.clip.out << ": " << r.frames << " frame(s) "
             << o.clip.width << "x" << o.clip.height << ", " << r.simulated_s << " s simulated in " << r.steps
@@ -58,7 +71,8 @@ int run(Options& o) {
 const bool registered = registerCommand(
     {"render", "Render a scene or a demo to a PNG still, an MP4 or a GIF", [](CLI::App& app) -> CommandRunner {
        auto o = std::make_shared<Options>();
-       app.add_option("scene", o->scene, "Scene JSON file");
+       app.add_option("scene,--scene", o->scene, "Scene JSON file (with --replay: the scene of the recorded run)");
+       app.add_option("--replay", o->replay, "Draw this recorded run (the CSV of bhydro run) instead of simulating");
        app.add_option("--demo", o->demo, "Render the named demo instead (bhydro demos lists them)");
        app.add_option("--out", o->clip.out, "Output file: .png (still at the end), .mp4 (H.264) or .gif")->required();
        app.add_option("--width", o->clip.width, "Frame width, pixels")->check(CLI::Range(16, 8192));

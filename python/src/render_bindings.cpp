@@ -11,8 +11,9 @@
 #include "simulation_handle.h"
 #if defined(BHYDRO_HAVE_RENDER)
 #include "bhydro_render/camera.h"
-#include "bhydro_render/clip_renderer.h"
 #include "bhydro_render/scene_renderer.h"
+#include "bhydro_render_capture/clip_sources.h"
+#include "bhydro_render_capture/frame_capture.h"
 #endif
 
 namespace bhydro::python {
@@ -25,6 +26,7 @@ struct FrameRenderer {
   render::RenderSettings settings;
   std::unique_ptr<render::SceneRenderer> renderer;
   std::unique_ptr<render::CameraRig> rig;
+  std::shared_ptr<const render::SceneLook> look;
   double last_time = 0.0;
 };
 
@@ -49,19 +51,21 @@ py::array_t<std::uint8_t> renderFrame(SimulationHandle& h, int width, int height
     cache->settings.sun_elevation_deg = scene.render.sun_elevation_deg;
     cache->settings.sun_azimuth_deg = scene.render.sun_azimuth_deg;
     h.renderer.reset();  // one context at a time
-    cache->renderer = std::make_unique<render::SceneRenderer>(sim, cache->settings);
-    cache->rig = std::make_unique<render::CameraRig>(scene.render.camera, sim);
+    cache->look = render::captureLook(sim);
+    cache->renderer = std::make_unique<render::SceneRenderer>(cache->look, cache->settings);
+    cache->rig = std::make_unique<render::CameraRig>(scene.render.camera, *cache->look);
     cache->last_time = sim.time();
     h.renderer = cache;
   }
-  render::Camera camera = cache->rig->update(sim, sim.time() - cache->last_time);
+  const render::Frame frame = render::captureFrame(sim, cache->look);
+  render::Camera camera = cache->rig->update(frame, sim.time() - cache->last_time);
   cache->last_time = sim.time();
   if (eye) {
     camera.eye = *eye;
     camera.target = *target;
     camera.fov_y_deg = fov_deg;
   }
-  const render::Image image = cache->renderer->render(camera);
+  const render::Image image = cache->renderer->render(frame, camera);
   py::array_t<std::uint8_t> out({py::ssize_t(image.height), py::ssize_t(image.width), py::ssize_t(3)});
   std::copy(image.rgb.begin(), image.rgb.end(), out.mutable_data());
   return out;

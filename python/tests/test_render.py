@@ -10,7 +10,10 @@ pytestmark = pytest.mark.skipif(not bhydro.has_render, reason="built without the
 
 def test_render_frame_equals_cli_still(cli, scene_file, tmp_path):
     plt_image = pytest.importorskip("matplotlib.image")
-    path = scene_file(small_scene(duration=0.2))
+    scene = small_scene(duration=0.2)
+    # The 3D picture only: render_frame draws no title or time.
+    scene["render"].update({"show_title": False, "show_time": False})
+    path = scene_file(scene)
     cli("render", path, "--out", tmp_path / "still.png", "--width", 96, "--height", 64, "--samples", 0,
         "--fps", 10, "--quiet")
     still = np.rint(plt_image.imread(tmp_path / "still.png")[:, :, :3] * 255).astype(np.uint8)

@@ -42,41 +42,37 @@ bool Camera::project(const Vec3& world, int width, int height, Eigen::Vector2d& 
   return true;
 }
 
-CameraRig::CameraRig(const CameraDef& def, const Simulation& sim) : def_(def) {
+CameraRig::CameraRig(const CameraDef& def, const SceneLook& look) : def_(def) {
   if (!def_.body.empty()) {
-    const auto& bodies = sim.hydro().bodies();
-    for (std::size_t i = 0; i < bodies.size(); ++i)
-      if (bodies[i]->name() == def_.body) body_ = static_cast<int>(i);
+    body_ = look.bodyIndex(def_.body);
     if (body_ < 0) throw Error("camera: the scene has no body '" + def_.body + "'");
   }
 }
 
-Vec3 CameraRig::bodyPoint(const Simulation& sim, double* yaw) const {
-  const auto& body = *sim.hydro().bodies()[body_];
-  const Pose pose = body.state().pose;
+Vec3 CameraRig::bodyPoint(const Frame& frame, double* yaw) const {
   if (yaw) {
     // Heading of the body's mesh x axis, so that "behind" means behind the bow.
-    const Vec3 x = body.meshPose().orientation * Vec3::UnitX();
+    const Vec3 x = frame.meshPose(body_).orientation * Vec3::UnitX();
     *yaw = std::atan2(x.y(), x.x());
   }
-  return pose.position;
+  return frame.bodies[body_].pose.position;
 }
 
-Camera CameraRig::update(const Simulation& sim, double dt) {
+Camera CameraRig::update(const Frame& frame, double dt) {
   Camera cam;
   cam.fov_y_deg = def_.fov_deg;
-  const double t = sim.time();
+  const double t = frame.time;
   if (def_.mode == "fixed") {
     cam.eye = def_.position;
-    cam.target = body_ >= 0 ? bodyPoint(sim, nullptr) : def_.target;
+    cam.target = body_ >= 0 ? bodyPoint(frame, nullptr) : def_.target;
   } else if (def_.mode == "orbit") {
-    const Vec3 centre = body_ >= 0 ? bodyPoint(sim, nullptr) : def_.target;
+    const Vec3 centre = body_ >= 0 ? bodyPoint(frame, nullptr) : def_.target;
     const double a = (def_.start_deg + (def_.period_s > 0 ? 360.0 * t / def_.period_s : 0.0)) * kPi / 180.0;
     cam.target = centre;
     cam.eye = centre + Vec3(def_.radius * std::cos(a), def_.radius * std::sin(a), def_.height);
   } else {  // follow
     double yaw = 0.0;
-    const Vec3 p = bodyPoint(sim, &yaw);
+    const Vec3 p = bodyPoint(frame, &yaw);
     const Vec3 eye = p + Eigen::AngleAxisd(yaw, Vec3::UnitZ()) * def_.offset;
     // First-order lag on eye and target, so that the picture does not shake with the roll.
     const double k = (!started_ || def_.smoothing_s <= 0.0) ? 1.0 : 1.0 - std::exp(-dt / def_.smoothing_s);

@@ -23,7 +23,7 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 
 }  // namespace
 
-ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
+ClipReport renderFrames(FrameSource& source, const RenderDef& scene_look, double scene_duration, const ClipOptions& o) {
   const auto start = Clock::now();
   std::string ext = std::filesystem::path(o.out).extension().string();
   for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
@@ -31,25 +31,22 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   if (!still && !VideoWriter::handles(o.out))
     throw Error("render output '" + o.out + "': the extension must be .png, .mp4 or .gif");
   if (!(o.fps > 0.0) || o.fps > 240.0) throw Error("--fps must be in (0, 240]");
-  const SceneDef& scene = sim.scene();
-  const double duration = o.duration > 0.0 ? o.duration : scene.duration;
-  if (!(duration > 0.0)) throw Error("render duration must be positive");
+  const double duration = o.duration > 0.0 ? o.duration : scene_duration;
+  if (!(duration > 0.0) || !std::isfinite(duration)) throw Error("render duration must be positive and finite");
   if (!(o.start >= 0.0) || !std::isfinite(o.start)) throw Error("render start time must be finite and >= 0");
-  // The physics runs start + duration seconds before the last frame: the scene's step limit.
-  checkRunLength(scene, o.start + duration, "--start + --duration", false);
+  const SceneLook& scene = *source.look();
 
-  RenderDef look = scene.render;
+  RenderDef look = scene_look;
   if (o.pressure_view) look.pressure_view = *o.pressure_view;
   if (!o.camera_mode.empty()) {
     look.camera.mode = o.camera_mode;
     if (look.camera.mode == "follow" && look.camera.body.empty()) {
-      if (sim.hydro().bodies().empty()) throw Error("--camera follow: the scene has no body to follow");
-      look.camera.body = sim.hydro().bodies()[0]->name();
+      if (scene.bodies.empty()) throw Error("--camera follow: the scene has no body to follow");
+      look.camera.body = scene.bodies[0].name;
     }
     if (look.camera.mode != "fixed" && look.camera.mode != "orbit" && look.camera.mode != "follow")
       throw Error("--camera must be fixed, orbit or follow");
   }
-  if (look.pressure_view) enablePressureRecording(sim);
 
   RenderSettings settings;
   settings.width = o.width;
@@ -58,9 +55,10 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   settings.pressure_view = look.pressure_view;
   settings.sun_elevation_deg = look.sun_elevation_deg;
   settings.sun_azimuth_deg = look.sun_azimuth_deg;
-  SceneRenderer renderer(sim, settings);
-  CameraRig rig(look.camera, sim);
-  TraceOverlay traces(look.traces, sim, look.trace_window_s);
+  SceneRenderer renderer(source.look(), settings);
+  CameraRig rig(look.camera, scene);
+  TraceOverlay traces(look.traces, scene, look.trace_window_s);
+  const std::string title = look.show_title ? (look.title.empty() ? scene.title : look.title) : std::string();
   std::unique_ptr<VideoWriter> video;
   if (!still) video = std::make_unique<VideoWriter>(o.out, o.width, o.height, o.fps);
 
@@ -74,24 +72,21 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   const double frame_dt = 1.0 / o.fps;
   for (int k = 0; k < samples; ++k) {
     const double t_frame = o.start + (still ? std::min(duration, k * frame_dt) : k * frame_dt);
-    const long target_steps = std::lround(t_frame / scene.dt);
     auto t0 = Clock::now();
-    while (report.steps < target_steps) {
-      sim.step();
-      ++report.steps;
-    }
+    const Frame frame = source.frameAt(t_frame);
     report.physics_s += since(t0);
-    traces.record(sim);
-    const Camera camera = rig.update(sim, frame_dt);
+    traces.record(frame);
+    const Camera camera = rig.update(frame, frame_dt);
     if (still && k + 1 < samples) {
       bar.update(k + 1);
       continue;
     }
     t0 = Clock::now();
-    Image image = renderer.render(camera);
+    Image image = renderer.render(frame, camera);
     report.render_s += since(t0);
     t0 = Clock::now();
     traces.draw(image);
+    drawTitleAndTime(image, title, look.show_time, frame.time);
     if (look.pressure_view) drawPressureLegend(image, renderer.lastPressureScale());
     if (o.on_frame) o.on_frame(image, report.frames);
     if (still) writePng(image, o.out);
@@ -104,7 +99,8 @@ ClipReport renderClip(Simulation& sim, const ClipOptions& o) {
   if (video) video->finish();
   report.encode_s += since(t0);
   bar.finish();
-  report.simulated_s = sim.time();
+  report.steps = source.steps();
+  report.simulated_s = source.time();
   report.wall_s = since(start);
   return report;
 }

@@ -3,41 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "bhydro/hydro_world.h"
 
 namespace bhydro::render {
-
-TriangleMesh compartmentWaterMesh(const Simulation& sim) {
-  TriangleMesh all;
-  for (const auto& body : sim.hydro().bodies()) {
-    const auto* flooding = body->findForceModel<FloodingModel>();
-    if (!flooding) continue;
-    const Pose pose = body->state().pose;
-    for (std::size_t i = 0; i < flooding->compartmentCount(); ++i) {
-      if (!(flooding->compartment(i).volume > 0.0)) continue;
-      const TriangleMesh w = flooding->waterMesh(i, pose);
-      const int base = static_cast<int>(all.vertices.size());
-      all.vertices.insert(all.vertices.end(), w.vertices.begin(), w.vertices.end());
-      for (const auto& t : w.triangles) all.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
-    }
-  }
-  return all;
-}
-
-std::vector<HoleMarker> openHoles(const Simulation& sim) {
-  std::vector<HoleMarker> holes;
-  const auto& bodies = sim.hydro().bodies();
-  const double t = sim.time();
-  auto add = [&](const FloatingBody& body, const Vec3& point_mesh, double area) {
-    holes.push_back({body.meshPose().toWorld(point_mesh), std::sqrt(std::max(area, 0.0) / kPi)});
-  };
-  for (std::size_t i = 0; i < bodies.size() && i < sim.scene().bodies.size(); ++i)
-    for (const OpeningDef& o : sim.bodyDef(i).flooding.openings)
-      if (o.to == "sea" && o.opens_at <= t && t < o.closes_at) add(*bodies[i], o.position, o.area);
-  for (const DamageHole& h : sim.damageHoles())
-    if (h.body < bodies.size()) add(*bodies[h.body], h.point_mesh, h.area);
-  return holes;
-}
 
 TriangleMesh holeDiscs(const std::vector<HoleMarker>& holes, const Camera& camera, int image_height,
                        double min_pixels, double lift) {

@@ -79,36 +79,53 @@ void drawPressureLegend(Image& image, double scale_pa) {
   drawText(image, x0 - 18 * scale, y0 + bh + 4 * scale, "pressure", {255, 255, 255}, scale);
 }
 
-double traceValue(const FloatingBody& body, const std::string& q) {
-  const Pose pose = body.state().pose;
+void drawTitleAndTime(Image& image, const std::string& title, bool show_time, double time_s) {
+  std::string text = title;
+  if (show_time) {
+    char clock[48];
+    std::snprintf(clock, sizeof clock, "t = %.1f s", time_s);
+    text += (text.empty() ? "" : "    ") + std::string(clock);
+  }
+  if (text.empty()) return;
+  const int scale = image.height >= 480 ? 2 : 1;
+  const int pad = 6 * scale;
+  // A dark band under the text (stb_easy_font advances about 6 units a character), top-left:
+  // the pressure legend has the top-right corner and the traces the bottom.
+  fillRect(image, 0, 0, std::min(image.width, int(text.size()) * 6 * scale + 2 * pad), 7 * scale + 2 * pad,
+           {10, 20, 30}, 0.45f);
+  drawText(image, pad, pad, text, {255, 255, 255}, scale);
+}
+
+double traceValue(const Frame& frame, std::size_t body, const std::string& q) {
+  const Pose& pose = frame.bodies[body].pose;
   if (q == "surge") return pose.position.x();
   if (q == "sway") return pose.position.y();
   if (q == "heave") return pose.position.z();
-  const Vec3 rpy = rollPitchYawFromQuaternion(body.meshPose().orientation) * (180.0 / kPi);
+  const Vec3 rpy = rollPitchYawFromQuaternion(frame.meshPose(body).orientation) * (180.0 / kPi);
   if (q == "roll") return rpy.x();
   if (q == "pitch") return rpy.y();
   if (q == "yaw") return rpy.z();
   throw Error("trace quantity '" + q + "' is not surge, sway, heave, roll, pitch or yaw");
 }
 
-TraceOverlay::TraceOverlay(const std::vector<TraceDef>& traces, const Simulation& sim, double window_s)
+TraceOverlay::TraceOverlay(const std::vector<TraceDef>& traces, const SceneLook& look, double window_s)
     : window_s_(window_s) {
-  const auto& bodies = sim.hydro().bodies();
+  static const char* known[] = {"surge", "sway", "heave", "roll", "pitch", "yaw"};
   for (const auto& d : traces) {
     Trace tr;
     tr.def = d;
-    for (std::size_t i = 0; i < bodies.size(); ++i)
-      if (bodies[i]->name() == d.body) tr.body = static_cast<int>(i);
+    tr.body = look.bodyIndex(d.body);
     if (tr.body < 0) throw Error("trace: the scene has no body '" + d.body + "'");
-    traceValue(*bodies[tr.body], d.quantity);  // rejects an unknown quantity now
+    if (std::find(std::begin(known), std::end(known), d.quantity) == std::end(known))
+      throw Error("trace quantity '" + d.quantity + "' is not surge, sway, heave, roll, pitch or yaw");
     traces_.push_back(tr);
   }
 }
 
-void TraceOverlay::record(const Simulation& sim) {
+void TraceOverlay::record(const Frame& frame) {
   for (auto& tr : traces_) {
-    tr.t.push_back(sim.time());
-    tr.v.push_back(traceValue(*sim.hydro().bodies()[tr.body], tr.def.quantity));
+    tr.t.push_back(frame.time);
+    tr.v.push_back(traceValue(frame, tr.body, tr.def.quantity));
   }
 }
 

@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "bhydro/error.h"
-#include "bhydro/froude_krylov_model.h"
 #include "gl_api.h"
 #include "flooding_overlay.h"
 #include "ocean_surface.h"
@@ -103,14 +102,6 @@ void appendRibbon(TriangleMesh& r, const Vec3& a, const Vec3& b, const Camera& c
 
 }  // namespace
 
-void enablePressureRecording(Simulation& sim) {
-  for (auto& body : sim.hydro().bodies())
-    if (auto* fk = body->findForceModel<FroudeKrylovModel>()) {
-      fk->options().record_triangle_pressure = true;
-      fk->options().record_waterline = true;
-    }
-}
-
 Rgb pressureColor(double f) {
   static const float stops[5][3] = {{0.05f, 0.15f, 0.90f}, {0.0f, 0.80f, 0.90f}, {0.10f, 0.85f, 0.20f},
                                     {0.95f, 0.90f, 0.10f}, {0.90f, 0.10f, 0.05f}};
@@ -122,7 +113,7 @@ Rgb pressureColor(double f) {
 }
 
 struct SceneRenderer::Impl {
-  const Simulation& sim;
+  std::shared_ptr<const SceneLook> look;
   std::unique_ptr<RenderContext> context;
   GLuint sky = 0, water = 0, solid = 0;
   GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
@@ -138,11 +129,12 @@ struct SceneRenderer::Impl {
   double seabed_depth = 1e4;
   double pressure_scale = 0.0;
 
-  explicit Impl(const Simulation& s) : sim(s) {}
+  explicit Impl(std::shared_ptr<const SceneLook> l) : look(std::move(l)) {}
 };
 
-SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settings)
-    : impl_(std::make_unique<Impl>(sim)), settings_(settings) {
+SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const RenderSettings& settings)
+    : impl_(std::make_unique<Impl>(std::move(scene_look))), settings_(settings) {
+  if (!impl_->look) throw Error("SceneRenderer: no scene look");
   if (settings_.width < 16 || settings_.height < 16 || settings_.width > 8192 || settings_.height > 8192)
     throw Error("render size must be between 16 and 8192 pixels a side");
   auto& m = *impl_;
@@ -196,31 +188,32 @@ SceneRenderer::SceneRenderer(const Simulation& sim, const RenderSettings& settin
   glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
 
-  const auto& bodies = sim.hydro().bodies();
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
+  const SceneLook& look = *m.look;
+  for (const BodyLook& body : look.bodies) {
     GpuMesh g;
     g.create();
-    const TriangleMesh& hull = bodies[i]->hull();
-    const Eigen::Vector3f base = linear(i < sim.scene().bodies.size() ? sim.bodyDef(i).color
-                                                                      : std::array<float, 3>{0.8f, 0.4f, 0.1f});
+    if (!body.hull) throw Error("SceneRenderer: body '" + body.name + "' has no hull mesh");
+    const TriangleMesh& hull = *body.hull;
+    const Eigen::Vector3f base = linear(body.color);
     const bool vc = hasOwnColors(hull);
     g.fill(hull, [&](std::size_t t, int c) { return vc ? linear(hull.vertex_colors[hull.triangles[t][c]]) : base; });
     m.bodies.push_back(g);
   }
-  for (const auto& s : sim.staticBodies()) {
+  for (const StaticLook& s : look.statics) {
     GpuMesh g;
     g.create();
-    const Eigen::Vector3f base = linear(s.def->color);
-    const bool vc = hasOwnColors(s.mesh);
-    g.fill(s.mesh, [&](std::size_t t, int c) { return vc ? linear(s.mesh.vertex_colors[s.mesh.triangles[t][c]]) : base; });
+    if (!s.mesh) throw Error("SceneRenderer: static body '" + s.name + "' has no mesh");
+    const TriangleMesh& mesh = *s.mesh;
+    const Eigen::Vector3f base = linear(s.color);
+    const bool vc = hasOwnColors(mesh);
+    g.fill(mesh, [&](std::size_t t, int c) { return vc ? linear(mesh.vertex_colors[mesh.triangles[t][c]]) : base; });
     m.statics.push_back(g);
     double top = -1e300;
-    for (const auto& v : s.mesh.vertices) top = std::max(top, s.pose.toWorld(v).z());
+    for (const auto& v : mesh.vertices) top = std::max(top, s.pose.toWorld(v).z());
     m.static_top.push_back(top);
-    if (s.def->shape == "plane" && s.pose.position.z() < 0.0)
-      m.seabed_depth = std::min(m.seabed_depth, -s.pose.position.z());
+    if (s.plane && s.pose.position.z() < 0.0) m.seabed_depth = std::min(m.seabed_depth, -s.pose.position.z());
   }
-  const double depth = sim.scene().water.depth;
+  const double depth = look.water_depth;
   if (std::isfinite(depth)) m.seabed_depth = std::min(m.seabed_depth, depth);
   m.waterline.create();
   m.moorings.create();
@@ -274,8 +267,8 @@ void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
 
 // Holes open to the sea: dark discs facing the eye, lifted off the hull, with the solids (so the
 // sea drawn after them tints those under water). The solid program is in use.
-void SceneRenderer::drawHoles(Impl& m, const Camera& camera, int image_height) {
-  const TriangleMesh discs = holeDiscs(openHoles(m.sim), camera, image_height);
+void SceneRenderer::drawHoles(Impl& m, const Frame& frame, const Camera& camera, int image_height) {
+  const TriangleMesh discs = holeDiscs(frame.holes, camera, image_height);
   if (discs.triangles.empty()) return;
   m.holes.fill(discs, [](std::size_t, int) { return Eigen::Vector3f(0.01f, 0.01f, 0.012f); });
   glDisable(GL_CULL_FACE);
@@ -289,8 +282,8 @@ void SceneRenderer::drawHoles(Impl& m, const Camera& camera, int image_height) {
 // The water in the compartments, after the sea and the sky: translucent and without the depth
 // test, so that it shows through its own hull (a cut-away view), front faces only (each pixel
 // blended once per surface); its top face, the free surface, catches the light.
-void SceneRenderer::drawCompartmentWater(Impl& m) {
-  const TriangleMesh water = compartmentWaterMesh(m.sim);
+void SceneRenderer::drawCompartmentWater(Impl& m, const Frame& frame) {
+  const TriangleMesh& water = frame.compartment_water;
   if (water.triangles.empty()) return;
   m.flood_water.fill(water, [](std::size_t, int) { return linear({0.10f, 0.55f, 0.95f}); });
   glUseProgram(m.solid);
@@ -310,16 +303,20 @@ void SceneRenderer::drawCompartmentWater(Impl& m) {
   glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.0f);
 }
 
-Image SceneRenderer::render(const Camera& camera) {
+Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   auto& m = *impl_;
+  const SceneLook& look = *m.look;
+  if (frame.bodies.size() != look.bodies.size())
+    throw Error("SceneRenderer: the frame at t = " + std::to_string(frame.time) + " s has " +
+                std::to_string(frame.bodies.size()) + " bodies, the scene " + std::to_string(look.bodies.size()));
   m.context->makeCurrent();
   const int w = settings_.width, h = settings_.height;
   const double el = settings_.sun_elevation_deg * kPi / 180.0, az = settings_.sun_azimuth_deg * kPi / 180.0;
   const Eigen::Vector3f sun(float(std::cos(el) * std::cos(az)), float(std::cos(el) * std::sin(az)), float(std::sin(el)));
   const Eigen::Matrix4f view_proj = camera.projection(double(w) / h) * camera.view();
-  const double t = m.sim.time();
-  const auto& bodies = m.sim.hydro().bodies();
-  const bool pressure = settings_.pressure_view;
+  const double t = frame.time;
+  const std::size_t body_count = look.bodies.size();
+  const bool pressure = settings_.pressure_view && frame.has_pressure && frame.pressure.size() == body_count;
 
   glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
   glViewport(0, 0, w, h);
@@ -342,7 +339,7 @@ Image SceneRenderer::render(const Camera& camera) {
   glEnable(GL_CULL_FACE);
   glCullFace(GL_BACK);
   glFrontFace(GL_CCW);
-  const auto& statics = m.sim.staticBodies();
+  const auto& statics = look.statics;
   for (std::size_t i = 0; i < statics.size(); ++i) {
     // Deeper than kInvisibleDepth the water's tint and opacity leave under 2% of a solid's own
     // colour: a deep sea bed is shown by the water's depth colour instead, and not drawn.
@@ -353,15 +350,13 @@ Image SceneRenderer::render(const Camera& camera) {
   if (pressure) {
     // Mean pressure per hull triangle on one scale for all bodies; dry triangles grey.
     double pmax = 1000.0;
-    for (const auto& b : bodies)
-      if (auto* fk = b->findForceModel<FroudeKrylovModel>())
-        for (double p : fk->integrator().trianglePressure()) pmax = std::max(pmax, p);
+    for (const PressureLook& b : frame.pressure)
+      for (double p : b.triangle_pressure) pmax = std::max(pmax, p);
     m.pressure_scale = pmax;
-    for (std::size_t i = 0; i < bodies.size(); ++i) {
-      auto* fk = bodies[i]->findForceModel<FroudeKrylovModel>();
-      const std::vector<double>* tp = fk ? &fk->integrator().trianglePressure() : nullptr;
-      const TriangleMesh& hull = bodies[i]->hull();
-      const bool have = tp && tp->size() == hull.triangles.size();
+    for (std::size_t i = 0; i < body_count; ++i) {
+      const std::vector<double>* tp = &frame.pressure[i].triangle_pressure;
+      const TriangleMesh& hull = *look.bodies[i].hull;
+      const bool have = tp->size() == hull.triangles.size();
       m.bodies[i].fill(hull, [&](std::size_t tri, int) {
         if (!have || (*tp)[tri] == 0.0) return linear({0.62f, 0.62f, 0.60f});
         const Rgb c = pressureColor((*tp)[tri] / pmax);
@@ -370,12 +365,12 @@ Image SceneRenderer::render(const Camera& camera) {
     }
     glUniform1i(glGetUniformLocation(m.solid, "uUnderwaterTint"), 0);
   }
-  for (std::size_t i = 0; i < bodies.size(); ++i) {
-    setMatrix(m.solid, "uModel", poseMatrix(bodies[i]->state().pose));
+  for (std::size_t i = 0; i < body_count; ++i) {
+    setMatrix(m.solid, "uModel", poseMatrix(frame.bodies[i].pose));
     m.bodies[i].draw();
   }
 
-  drawHoles(m, camera, h);
+  drawHoles(m, frame, camera, h);
 
   glDisable(GL_CULL_FACE);  // ribbons and the sea are seen from both sides
   // Mooring lines (point-to-point springs of the scene): taut lines orange, slack ones grey.
@@ -383,16 +378,12 @@ Image SceneRenderer::render(const Camera& camera) {
     TriangleMesh lines;
     std::vector<Eigen::Vector3f> colors;
     const double pixel = 2.0 * std::tan(0.5 * camera.fov_y_deg * kPi / 180.0) / h;
-    for (std::size_t i = 0; i < bodies.size() && i < m.sim.scene().bodies.size(); ++i)
-      for (const auto& sp : m.sim.bodyDef(i).springs) {
-        if (!sp.point_to_point) continue;
-        const Vec3 attach = bodies[i]->meshPose().toWorld(sp.attach);
-        const std::size_t before = lines.triangles.size();
-        appendRibbon(lines, sp.anchor, attach, camera, pixel, 2.5);
-        const bool taut = !sp.rest_length || (attach - sp.anchor).norm() > *sp.rest_length;
-        for (std::size_t t = before; t < lines.triangles.size(); ++t)
-          colors.push_back(taut ? linear({0.95f, 0.55f, 0.10f}) : linear({0.35f, 0.35f, 0.35f}));
-      }
+    for (const MooringLine& line : frame.moorings) {
+      const std::size_t before = lines.triangles.size();
+      appendRibbon(lines, line.anchor, line.attach, camera, pixel, 2.5);
+      for (std::size_t t = before; t < lines.triangles.size(); ++t)
+        colors.push_back(line.taut ? linear({0.95f, 0.55f, 0.10f}) : linear({0.35f, 0.35f, 0.35f}));
+    }
     if (!lines.triangles.empty()) {
       m.moorings.fill(lines, [&](std::size_t t, int) { return colors[t]; });
       glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 1);
@@ -404,7 +395,8 @@ Image SceneRenderer::render(const Camera& camera) {
   }
 
   // The sea, blended over what lies beneath it.
-  m.ocean->update(m.sim.hydro().waves(), t, camera.eye, view_proj.cast<double>().inverse());
+  static const WaveField kCalm;
+  m.ocean->update(look.waves ? *look.waves : kCalm, t, camera.eye, view_proj.cast<double>().inverse());
   glBindBuffer(GL_ARRAY_BUFFER, m.ocean_vbo);
   glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->vertices().size() * sizeof(float), m.ocean->vertices().data());
   glEnable(GL_BLEND);
@@ -427,7 +419,7 @@ Image SceneRenderer::render(const Camera& camera) {
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
 
-  drawCompartmentWater(m);
+  drawCompartmentWater(m, frame);
 
   if (pressure) {
     // The clipped waterline as camera-facing ribbons a few pixels wide, slightly lifted.
@@ -435,12 +427,9 @@ Image SceneRenderer::render(const Camera& camera) {
     r.vertices.clear();
     r.triangles.clear();
     const double pixel = 2.0 * std::tan(0.5 * camera.fov_y_deg * kPi / 180.0) / h;
-    for (const auto& b : bodies) {
-      auto* fk = b->findForceModel<FroudeKrylovModel>();
-      if (!fk) continue;
-      for (const auto& s : fk->integrator().waterline())
+    for (const PressureLook& b : frame.pressure)
+      for (const auto& s : b.waterline)
         appendRibbon(r, s.a + Vec3(0, 0, 0.01), s.b + Vec3(0, 0, 0.01), camera, pixel, 3.6);
-    }
     if (!r.triangles.empty()) {
       m.waterline.fill(r, [](std::size_t, int) { return Eigen::Vector3f(1.0f, 0.08f, 0.85f); });
       glDepthFunc(GL_LEQUAL);

@@ -19,7 +19,8 @@ std::vector<std::string> componentNames(const FloatingBody& b) {
 
 CsvRecorder::CsvRecorder(const HydroWorld& world) : world_(world) {
   columns_.push_back("time");
-  static const char* kinematic[] = {"x", "y", "z", "roll", "pitch", "yaw", "vx", "vy", "vz", "wx", "wy", "wz"};
+  static const char* kinematic[] = {"x",  "y",  "z",  "roll", "pitch", "yaw", "vx", "vy",
+                                    "vz", "wx", "wy", "wz", "qw",   "qx",    "qy",  "qz"};
   static const char* wrench[] = {"fx", "fy", "fz", "mx", "my", "mz"};
   for (const auto& b : world.bodies()) {
     for (const char* k : kinematic) columns_.push_back(b->name() + "." + k);
@@ -52,6 +53,10 @@ std::vector<double> CsvRecorder::row() const {
     for (int i = 0; i < 3; ++i) r.push_back(rpy[i]);
     for (int i = 0; i < 3; ++i) r.push_back(s.linear_velocity[i]);
     for (int i = 0; i < 3; ++i) r.push_back(s.angular_velocity[i]);
+    // The body axes' orientation as a unit quaternion: what a replay (bhydro render --replay,
+    // bhydro export) needs exactly, without the Euler angles' round trip.
+    const Quat& q = s.pose.orientation;
+    for (double c : {q.w(), q.x(), q.y(), q.z()}) r.push_back(c);
     for (const auto& c : components_[bi]) {
       Wrench w;
       for (const auto& [name, value] : b.lastWrenches())
@@ -69,7 +74,9 @@ void CsvRecorder::writeRow(std::ostream& out) const {
   const std::vector<double> r = row();
   char buf[32];
   for (std::size_t i = 0; i < r.size(); ++i) {
-    std::snprintf(buf, sizeof buf, "%.10g", r[i]);
+    // 17 significant digits: every double reads back to the same bits, so that a replay of the
+    // CSV draws exactly the states of the run.
+    std::snprintf(buf, sizeof buf, "%.17g", r[i]);
     out << (i ? "," : "") << buf;
   }
   out << "\n";

@@ -643,12 +643,16 @@ CameraDef parseCamera(const Field& f) {
 
 RenderDef parseRender(const Field& f) {
   RenderDef r;
-  f.allowOnly({"camera", "pressure_view", "traces", "sun_elevation_deg", "sun_azimuth_deg", "trace_window_s"});
+  f.allowOnly({"camera", "pressure_view", "traces", "sun_elevation_deg", "sun_azimuth_deg", "trace_window_s", "title",
+               "show_title", "show_time"});
   if (f.has("camera")) r.camera = parseCamera(f["camera"]);
   if (f.has("pressure_view")) r.pressure_view = f["pressure_view"].boolean();
   if (f.has("sun_elevation_deg")) r.sun_elevation_deg = f["sun_elevation_deg"].number();
   if (f.has("sun_azimuth_deg")) r.sun_azimuth_deg = f["sun_azimuth_deg"].number();
   if (f.has("trace_window_s")) r.trace_window_s = f["trace_window_s"].nonNegative();
+  if (f.has("title")) r.title = f["title"].string();
+  if (f.has("show_title")) r.show_title = f["show_title"].boolean();
+  if (f.has("show_time")) r.show_time = f["show_time"].boolean();
   if (f.has("traces")) {
     const Field t = f["traces"];
     for (std::size_t i = 0; i < t.arraySize(); ++i) {

@@ -4,7 +4,8 @@
 
 #include <Eigen/Core>
 
-#include "bhydro/scene.h"
+#include "bhydro/render_def.h"
+#include "bhydro_render/frame.h"
 
 namespace bhydro::render {
 
@@ -25,16 +26,17 @@ struct Camera {
 };
 
 // Moves a camera as the CameraDef says. Deterministic: the same sequence of update() calls
-// gives the same cameras. Reads the simulation only.
+// gives the same cameras. Reads frames only.
 class CameraRig {
  public:
-  CameraRig(const CameraDef& def, const Simulation& sim);
-  // The camera at the simulation's current time; dt is the time since the last call (for the
-  // follow camera's lag; the first call places it without lag).
-  Camera update(const Simulation& sim, double dt);
+  // Throws bhydro::Error when def.body names no body of `look`.
+  CameraRig(const CameraDef& def, const SceneLook& look);
+  // The camera at the frame's time; dt is the time since the last call (for the follow
+  // camera's lag; the first call places it without lag).
+  Camera update(const Frame& frame, double dt);
 
  private:
-  Vec3 bodyPoint(const Simulation& sim, double* yaw) const;
+  Vec3 bodyPoint(const Frame& frame, double* yaw) const;
   CameraDef def_;
   int body_ = -1;
   bool started_ = false;

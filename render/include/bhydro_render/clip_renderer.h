@@ -1,14 +1,15 @@
-// Runs a simulation and films it: steps the physics at the scene's dt, samples it every 1/fps
-// of simulated time through the scene's camera rig, draws each frame (with the traces and the
-// pressure legend), and writes a PNG still, an MP4 or a GIF. Used by `bhydro render`, the
-// benchmarks and the tests.
+// Films a run: takes a frame every 1/fps of simulated time from a FrameSource (a Simulation
+// being stepped, or a recorded run replayed: render_capture/), looks at it through the scene's
+// camera rig, draws it (with the traces, the title and time, the pressure legend), and writes a
+// PNG still, an MP4 or a GIF. Used by `bhydro render`, the benchmarks and the tests.
 #pragma once
 
 #include <functional>
 #include <optional>
 #include <string>
 
-#include "bhydro/scene.h"
+#include "bhydro/render_def.h"
+#include "bhydro_render/frame.h"
 #include "bhydro_render/image.h"
 
 namespace bhydro::render {
@@ -18,7 +19,7 @@ struct ClipOptions {
   int width = 1280;
   int height = 720;
   double fps = 30.0;
-  double duration = 0.0;               // simulated seconds filmed; 0: the scene's duration
+  double duration = 0.0;               // simulated seconds filmed; 0: the scene's (or the recording's) duration
   double start = 0.0;                  // simulated seconds run before the first frame
   int samples = 4;                     // multisampling
   bool progress = true;                // progress bar on stderr
@@ -30,15 +31,30 @@ struct ClipOptions {
 
 struct ClipReport {
   int frames = 0;                      // frames written
-  long steps = 0;                      // physics steps taken
-  double simulated_s = 0.0;
+  long steps = 0;                      // physics steps taken (0 for a replay)
+  double simulated_s = 0.0;            // the source's time at the end
   double wall_s = 0.0;                 // the whole run
-  double physics_s = 0.0;              // in Simulation::step()
+  double physics_s = 0.0;              // making frames: Simulation::step() (or reading the replay)
   double render_s = 0.0;               // drawing and reading back
   double encode_s = 0.0;               // overlays and writing (incl. waiting for ffmpeg)
   std::string context;                 // the GL context's description
 };
 
-ClipReport renderClip(Simulation& sim, const ClipOptions& options);
+// Where the frames of a clip come from. frameAt() is called with non-decreasing times.
+class FrameSource {
+ public:
+  virtual ~FrameSource() = default;
+  virtual const std::shared_ptr<const SceneLook>& look() const = 0;
+  // The frame at simulated time t (s).
+  virtual Frame frameAt(double t) = 0;
+  virtual long steps() const { return 0; }  // physics steps taken so far
+  virtual double time() const = 0;          // s, how far the source has got
+};
+
+// Films `source` from options.start for `duration` s (options.duration overrides it when
+// positive) as `look` says (options override its pressure view and camera mode). Frame k is at
+// t = start + k / fps; a still shows t = start + duration. Throws bhydro::Error for a bad
+// output name, fps, duration or start.
+ClipReport renderFrames(FrameSource& source, const RenderDef& look, double duration, const ClipOptions& options);
 
 }  // namespace bhydro::render

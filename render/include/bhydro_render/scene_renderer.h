@@ -1,15 +1,16 @@
-// Draws a Simulation off-screen: sky, the sea surface from the simulation's own WaveField,
-// floating bodies from their hull meshes with their colours, static bodies (sea bed, pier),
-// and on request the engineer's view (hull triangles coloured by their mean pressure, the
-// clipped waterline). Multisampled; reads the frame back as an RGB image. The renderer only
-// reads the simulation: drawing never changes the physics.
+// Draws frames (bhydro_render/frame.h) off-screen: sky, the sea surface from the run's own
+// WaveField, floating bodies from their hull meshes with their colours, static bodies (sea bed,
+// pier), mooring lines, flooding, and on request the engineer's view (hull triangles coloured by
+// their mean pressure, the clipped waterline). Multisampled; reads the frame back as an RGB
+// image. The renderer sees frames only, never the physics: a live clip and a replay of a
+// recorded run are drawn alike.
 #pragma once
 
 #include <memory>
 #include <string>
 
-#include "bhydro/scene.h"
 #include "bhydro_render/camera.h"
+#include "bhydro_render/frame.h"
 #include "bhydro_render/image.h"
 #include "bhydro_render/render_context.h"
 
@@ -20,27 +21,25 @@ struct RenderSettings {
   int height = 720;
   int samples = 4;                  // multisampling (clamped to what the context offers)
   int ocean_resolution = 240;       // at most this many sea-surface grid vertices a side
-  bool pressure_view = false;       // engineer's view; needs enablePressureRecording()
+  bool pressure_view = false;       // engineer's view; needs frames with pressures (Frame::has_pressure)
   double sun_elevation_deg = 30.0;
   double sun_azimuth_deg = 200.0;   // from +x towards +y
 };
-
-// Asks every body's Froude-Krylov model to record its triangle pressures and waterline, which
-// the pressure view draws. Recording is output only: the forces are the same.
-void enablePressureRecording(Simulation& sim);
 
 // The pressure view's colour scale: 0 (blue) .. 1 (red) through cyan, green and yellow.
 Rgb pressureColor(double fraction);
 
 class SceneRenderer {
  public:
-  SceneRenderer(const Simulation& sim, const RenderSettings& settings);
+  // Uploads the look's meshes once; every frame rendered must share this look's bodies.
+  SceneRenderer(std::shared_ptr<const SceneLook> look, const RenderSettings& settings);
   ~SceneRenderer();
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Draws the simulation's current state seen by `camera` and returns the picture.
-  Image render(const Camera& camera);
+  // Draws `frame` seen by `camera` and returns the picture. Throws bhydro::Error when the frame
+  // has another number of bodies than the look.
+  Image render(const Frame& frame, const Camera& camera);
 
   const RenderSettings& settings() const { return settings_; }
   std::string contextDescription() const;
@@ -50,8 +49,8 @@ class SceneRenderer {
 
  private:
   struct Impl;
-  static void drawHoles(Impl& m, const Camera& camera, int image_height);
-  static void drawCompartmentWater(Impl& m);
+  static void drawHoles(Impl& m, const Frame& frame, const Camera& camera, int image_height);
+  static void drawCompartmentWater(Impl& m, const Frame& frame);
   std::unique_ptr<Impl> impl_;
   RenderSettings settings_;
 };
