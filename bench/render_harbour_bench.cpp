@@ -76,6 +76,14 @@ void BM_HarbourFrameLoop(benchmark::State& state) {
 }
 BENCHMARK(BM_HarbourFrameLoop)->Arg(4)->Arg(0)->Unit(benchmark::kMillisecond)->UseRealTime();
 
+// What the frame description costs: captureFrame() per frame (body states, moorings, holes),
+// against BM_HarbourDrawOnly's drawing of it.
+void BM_HarbourCaptureFrame(benchmark::State& state) {
+  Harbour h(64, 48, 0);
+  for (auto _ : state) benchmark::DoNotOptimize(h.frame().bodies.data());
+}
+BENCHMARK(BM_HarbourCaptureFrame)->Unit(benchmark::kMicrosecond);
+
 void BM_DebrisPhysics(benchmark::State& state) {
   const SceneDef scene = demos::loadDemoScene(*demos::findDemo("debris"));
   Simulation sim(scene);

@@ -2,6 +2,7 @@
 // progress bar's line; bad output names rejected; `bhydro render` end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -145,6 +146,25 @@ TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   // An unknown quantity or body is an error.
   EXPECT_THROW(TraceOverlay({{"ball", "speed"}}, *look, 0.0), Error);
   EXPECT_THROW(TraceOverlay({{"nobody", "heave"}}, *look, 0.0), Error);
+}
+
+TEST(RenderOverlay, TitleAndTimeAreDrawnTopLeft) {
+  auto lit = [](const Image& im, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += im.at(x, y).r > 200 && im.at(x, y).g > 200 && im.at(x, y).b > 200;
+    return n;
+  };
+  Image a(320, 240), b(320, 240), none(320, 240);
+  drawTitleAndTime(a, "harbour", true, 1.0);
+  drawTitleAndTime(b, "harbour", true, 2.0);
+  drawTitleAndTime(none, "", false, 1.0);
+  EXPECT_GT(lit(a, 0, 0, 200, 20), 40);   // white text in the top-left band
+  EXPECT_EQ(lit(a, 0, 20, 320, 240), 0);  // nothing below it
+  EXPECT_EQ(lit(a, 220, 0, 320, 240), 0); // nor at the right (the pressure legend's place)
+  EXPECT_FALSE(a.rgb == b.rgb);           // the time is drawn
+  EXPECT_EQ(lit(none, 0, 0, 320, 240), 0);
+  EXPECT_TRUE(std::all_of(none.rgb.begin(), none.rgb.end(), [](std::uint8_t v) { return v == 0; }));
 }
 
 TEST(RenderClip, ProgressLineShowsRateAndTimeLeft) {

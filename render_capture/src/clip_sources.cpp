@@ -60,6 +60,12 @@ Frame ReplayFrameSource::frameAt(double t) {
         const double v = k >= 0 ? run_.channels[next_row_ - 1][k] : std::nan("");
         if (std::isfinite(v)) flooding->setWaterVolume(c, std::max(v, 0.0));
       }
+    // The levels for those volumes at the frame's pose: endStep() without a pending substep
+    // moves no water and only re-solves each compartment's free surface (flooding_model.cpp).
+    ForceContext at_frame;
+    at_frame.time = frame.time;
+    at_frame.state = frame.bodies[b];
+    flooding->endStep(at_frame);
     appendCompartmentWater(*flooding, frame.bodies[b].pose, frame.compartment_water);
   }
   return frame;
