@@ -24,9 +24,9 @@ def test_run_equals_cli_csv(cli, scene_file, tmp_path):
     mine = bhydro.run(path)
     assert list(mine.dtype.names) == header
     assert len(mine) == len(rows) == 10
-    # The CLI prints %.10g: the same digits, every column.
+    # The CLI prints %.17g (every double reads back to itself): the same digits, every column.
     for r_mine, r_cli in zip(mine, rows):
-        assert ["%.10g" % v for v in r_mine] == r_cli
+        assert ["%.17g" % v for v in r_mine] == r_cli
     # A dict and JSON text are the same scene.
     np.testing.assert_array_equal(bhydro.run(scene)["buoy.z"], mine["buoy.z"])
     np.testing.assert_array_equal(bhydro.run(json.dumps(scene))["buoy.z"], mine["buoy.z"])
