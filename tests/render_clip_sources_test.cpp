@@ -128,8 +128,9 @@ TEST(RenderClipSources, BadRecordingsAreErrorsNamingFileAndColumn) {
 }
 
 TEST(RenderClipSources, SparseRecordingsAreInterpolated) {
-  // A CSV every 5 steps: replayed poses between rows lie between the rows' poses, and the
-  // interpolation of two states is linear in position, spherical in orientation.
+  // Between two samples (CSV rows sparser than the frames, or physics steps) the state is
+  // linear in position and velocity, spherical in orientation; samples within the tolerance of a
+  // frame time are taken as they are.
   BodyState a, b;
   a.pose.position = Vec3(0, 0, 0);
   b.pose.position = Vec3(2, -4, 6);
