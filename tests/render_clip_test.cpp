@@ -2,6 +2,7 @@
 // progress bar's line; bad output names rejected; `bhydro render` end to end.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -9,6 +10,7 @@
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
 #include "bhydro_render/clip_renderer.h"
+#include "bhydro_render_capture/clip_sources.h"
 #include "bhydro_render/overlay.h"
 #include "bhydro_render/progress_bar.h"
 #include "bhydro_render/video_writer.h"
@@ -121,10 +123,11 @@ TEST(RenderClip, BadOutputsAreErrors) {
 
 TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   Simulation sim(smallScene());
-  TraceOverlay traces(sim.scene().render.traces, sim, 0.0);
+  const auto look = captureLook(sim);
+  TraceOverlay traces(sim.scene().render.traces, *look, 0.0);
   for (int i = 0; i < 50; ++i) {
     sim.step();
-    traces.record(sim);
+    traces.record(captureFrame(sim, look));
   }
   ASSERT_EQ(traces.traces().size(), 1u);
   EXPECT_EQ(traces.traces()[0].v.size(), 50u);
@@ -141,8 +144,27 @@ TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   EXPECT_EQ(lit(0, 0, 320, 100), 0);     // nothing in the upper part
   EXPECT_EQ(lit(200, 0, 320, 240), 0);   // nor on the right
   // An unknown quantity or body is an error.
-  EXPECT_THROW(TraceOverlay({{"ball", "speed"}}, sim, 0.0), Error);
-  EXPECT_THROW(TraceOverlay({{"nobody", "heave"}}, sim, 0.0), Error);
+  EXPECT_THROW(TraceOverlay({{"ball", "speed"}}, *look, 0.0), Error);
+  EXPECT_THROW(TraceOverlay({{"nobody", "heave"}}, *look, 0.0), Error);
+}
+
+TEST(RenderOverlay, TitleAndTimeAreDrawnTopLeft) {
+  auto lit = [](const Image& im, int x0, int y0, int x1, int y1) {
+    int n = 0;
+    for (int y = y0; y < y1; ++y)
+      for (int x = x0; x < x1; ++x) n += im.at(x, y).r > 200 && im.at(x, y).g > 200 && im.at(x, y).b > 200;
+    return n;
+  };
+  Image a(320, 240), b(320, 240), none(320, 240);
+  drawTitleAndTime(a, "harbour", true, 1.0);
+  drawTitleAndTime(b, "harbour", true, 2.0);
+  drawTitleAndTime(none, "", false, 1.0);
+  EXPECT_GT(lit(a, 0, 0, 200, 20), 40);   // white text in the top-left band
+  EXPECT_EQ(lit(a, 0, 20, 320, 240), 0);  // nothing below it
+  EXPECT_EQ(lit(a, 220, 0, 320, 240), 0); // nor at the right (the pressure legend's place)
+  EXPECT_FALSE(a.rgb == b.rgb);           // the time is drawn
+  EXPECT_EQ(lit(none, 0, 0, 320, 240), 0);
+  EXPECT_TRUE(std::all_of(none.rgb.begin(), none.rgb.end(), [](std::uint8_t v) { return v == 0; }));
 }
 
 TEST(RenderClip, ProgressLineShowsRateAndTimeLeft) {

@@ -61,8 +61,8 @@ TEST(WaveFoam, JacobianIsOneInCalmWaterAndRotatesWithHeading) {
 // ---- Splashes --------------------------------------------------------------------------------
 
 // A 1 m cube (body axes: z from -0.5 to 0.5) whose bottom is at height `bottom` moving at `vz`.
-BodyLook cube(const TriangleMesh& hull, double bottom, double vz) {
-  BodyLook b;
+BodyMotion cube(const TriangleMesh& hull, double bottom, double vz) {
+  BodyMotion b;
   b.hull = &hull;
   b.state.pose.position = Vec3(0.0, 0.0, bottom + 0.5);
   b.state.linear_velocity = Vec3(0.0, 0.0, vz);

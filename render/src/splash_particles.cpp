@@ -33,7 +33,7 @@ void SplashEmitter::sampleHull(HullSamples& s, const TriangleMesh& hull) {
   }
 }
 
-void SplashEmitter::update(const std::vector<BodyLook>& bodies, const WaveField& waves, double t, double dt) {
+void SplashEmitter::update(const std::vector<BodyMotion>& bodies, const WaveField& waves, double t, double dt) {
   emitted_last_ = 0;
   if (!(dt > 0.0)) return;
   // Ballistic flight; a droplet ends when it falls back through the surface or its life is over.

@@ -57,7 +57,7 @@ double FoamField::crestFoam(double jacobian) const {
   return smoothstep(settings_.jacobian_start, settings_.jacobian_full, jacobian);
 }
 
-void FoamField::update(const std::vector<BodyLook>& bodies, double t) {
+void FoamField::update(const std::vector<BodyMotion>& bodies, double t) {
   boxes_.clear();
   if (wakes_.size() < bodies.size()) {
     wakes_.resize(bodies.size());

@@ -24,7 +24,7 @@
 namespace bhydro::render {
 
 // What the look effects need of a body in one frame: its hull (body axes) and its state.
-struct BodyLook {
+struct BodyMotion {
   const TriangleMesh* hull = nullptr;  // body axes, placed by state.pose
   BodyState state;                     // world axes
 };
@@ -58,7 +58,7 @@ class SplashEmitter {
   // Advances the droplets by dt to time t (drops those back under the surface or past their
   // life) and emits new ones at the waterlines of `bodies`. A body's samples are made the first
   // time its hull is seen (keyed by its index in `bodies`).
-  void update(const std::vector<BodyLook>& bodies, const WaveField& waves, double t, double dt);
+  void update(const std::vector<BodyMotion>& bodies, const WaveField& waves, double t, double dt);
 
   const std::vector<SplashParticle>& particles() const { return particles_; }
   std::size_t emittedLastUpdate() const { return emitted_last_; }

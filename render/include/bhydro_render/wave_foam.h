@@ -43,7 +43,7 @@ class FoamField {
   explicit FoamField(const FoamSettings& settings = {});
 
   // Records the bodies' positions at time t (wake patches) and their bounding boxes.
-  void update(const std::vector<BodyLook>& bodies, double t);
+  void update(const std::vector<BodyMotion>& bodies, double t);
   // Foam in [0, 1] at n surface points (x, y, eta) (eta the wave elevation) at time t: crest foam
   // from the Jacobians (may be null: crest foam off) and hull and wake foam.
   void evaluate(const double* x, const double* y, const double* eta, const double* jacobian, std::size_t n,
