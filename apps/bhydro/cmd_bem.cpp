@@ -1,6 +1,6 @@
 // bhydro bem MESH --cg X,Y,Z [--depth inf|METRES] --omega W0:W1:N [--heading DEG,...]
 //                 [--mass KG --gyration KXX,KYY,KZZ] [--lid auto|none] [--symmetry auto|none]
-//                 --out FILE.json|FILE.h5
+//                 --out FILE.json|FILE.h5 [--qtf FILE.json|FILE.12d|FILE.dat]
 // Frequency-domain panel solver (docs/theory-bem.md): radiation and diffraction on the immersed
 // part of a closed hull (calm water at z = 0 of the mesh), written as a hydrodynamic database.
 #include <cmath>
@@ -8,10 +8,12 @@
 #include <sstream>
 
 #include "bhydro/bem_green_function.h"
+#include "bhydro/bem_qtf.h"
 #include "bhydro/bem_solver.h"
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
 #include "bhydro/limits.h"
+#include "bhydro/qtf_io.h"
 #include "bhydro/mesh.h"
 #include "bem_mpi.h"
 #include "cli_util.h"
@@ -36,6 +38,9 @@ struct Options {
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
   bool quiet = false;
+  // ---- slow drift (branch slow-drift) ----
+  std::string qtf;  // difference-frequency QTF output file (empty: none)
+  // ---- end slow drift ----
 };
 
 // "W0:W1:N": N frequencies evenly spaced from W0 to W1 (rad/s).
@@ -150,6 +155,15 @@ int run(const Options& o) {
   saveDatabase(db, o.out);
   if (!o.quiet) std::cerr << "bhydro: wrote " << o.out << " (" << db.omega.size() << " frequencies, " << db.heading.size()
                           << " headings)\n";
+  // ---- slow drift (branch slow-drift): the difference-frequency QTF of the same frequencies and
+  // headings, freely floating with the database's RAOs when --mass is given (bem_qtf.h) ----
+  if (!o.qtf.empty()) {
+    const DifferenceQtf qtf = bem::solveDifferenceQtf(hull, b, db.rao);
+    saveDifferenceQtf(qtf, o.qtf);
+    if (!o.quiet) std::cerr << "bhydro: wrote " << o.qtf << " (difference-frequency QTF, " << qtf.omega.size() << " x "
+                            << qtf.omega.size() << " frequencies, " << qtf.heading.size() << " headings)\n";
+  }
+  // ---- end slow drift ----
   return 0;
 }
 
@@ -173,6 +187,11 @@ const bool registered = registerCommand(
        app.add_option("--density", o->density, "Water density, kg/m^3");
        app.add_option("--gravity", o->gravity, "Gravity, m/s^2");
        app.add_flag("--quiet", o->quiet, "No progress bar");
+       // ---- slow drift (branch slow-drift) ----
+       app.add_option("--qtf", o->qtf,
+                      "Also the difference-frequency QTF (near-field quadratic part, docs/theory-bem.md) to FILE.json, "
+                      "WAMIT FILE.12d or NEMOH FILE.dat; freely floating with --mass");
+       // ---- end slow drift ----
        o->transform.addTo(app);
        return [o] { return run(*o); };
      }});

@@ -88,6 +88,12 @@ struct BodyForcesDef {
   bool wind = false;
   Vec3 wind_coefficients = Vec3::Zero();   // C_x, C_y, C_z
   Vec3 wind_areas = Vec3::Zero();          // m^2
+  // Slow drift in irregular seas (SecondOrderModel, docs/theory.md "Slow drift"): "none",
+  // "newman" (Newman 1974 from the database's mean drift) or "qtf" (a difference-frequency QTF
+  // file, second_order_qtf).
+  std::string second_order = "none";
+  std::string second_order_drift = "auto";  // "auto" (near field, else far field), "near_field" or "far_field"
+  std::string second_order_qtf;             // QTF file (resolved): .json, WAMIT .12d or NEMOH QTFM_*.dat
 };
 
 struct BodySceneDef {

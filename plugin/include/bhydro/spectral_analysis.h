@@ -32,4 +32,11 @@ Harmonics analyseHarmonicsAt(const std::vector<double>& samples, double cycles, 
 void amplitudeSpectrum(const std::vector<double>& samples, double dt, std::vector<double>& omega,
                        std::vector<double>& amplitude);
 
+// The one-sided power spectral density of a stationary record sampled every dt, by Welch's
+// method (Welch 1967: Hann-windowed segments of `segment` samples overlapping by half, each with
+// its mean removed, periodograms averaged): omega_k = 2 pi k / (segment dt) (rad/s) and S(omega_k)
+// in units^2 s/rad, normalised so that int_0^inf S dw is the variance.
+void welchSpectrum(const std::vector<double>& samples, double dt, std::size_t segment, std::vector<double>& omega,
+                   std::vector<double>& density);
+
 }  // namespace bhydro

@@ -200,7 +200,8 @@ SpringDef parseSpring(const Field& f) {
 
 BodyForcesDef parseForces(const Field& f) {
   BodyForcesDef d;
-  f.allowOnly({"froude_krylov", "radiation", "diffraction", "quadratic_velocity", "roll_damping", "drag", "wind"});
+  f.allowOnly({"froude_krylov", "radiation", "diffraction", "quadratic_velocity", "roll_damping", "drag", "wind",
+               "second_order"});
   if (f.has("froude_krylov")) {
     const Field fk = f["froude_krylov"];
     if (fk.value().is_boolean()) {
@@ -292,6 +293,33 @@ BodyForcesDef parseForces(const Field& f) {
     d.wind_areas = r["areas"].vec3();
     if ((d.wind_areas.array() < 0).any()) r["areas"].fail("must be >= 0");
   }
+  // ---- Slow drift in irregular seas (SecondOrderModel, docs/scene-format.md) ----
+  if (f.has("second_order")) {
+    const Field r = f["second_order"];
+    r.allowOnly({"method", "drift", "qtf"});
+    if (!r.has("method")) r.fail("needs a \"method\": \"newman\" or \"qtf\"");
+    d.second_order = r["method"].string();
+    if (d.second_order != "newman" && d.second_order != "qtf") r["method"].fail("must be \"newman\" or \"qtf\"");
+    if (r.has("drift")) {
+      if (d.second_order != "newman") r["drift"].fail("is a key of \"method\": \"newman\" only");
+      d.second_order_drift = r["drift"].string();
+      if (d.second_order_drift != "auto" && d.second_order_drift != "near_field" && d.second_order_drift != "far_field")
+        r["drift"].fail("must be \"auto\", \"near_field\" or \"far_field\"");
+    }
+    if (d.second_order == "qtf") {
+      if (!r.has("qtf")) r.fail("\"method\": \"qtf\" needs a \"qtf\" file (.json, WAMIT .12d or NEMOH QTFM_*.dat)");
+      d.second_order_qtf = r["qtf"].string();
+      if (d.second_order_qtf.empty()) r["qtf"].fail("must be a file path");
+    } else if (r.has("qtf")) {
+      r["qtf"].fail("is a key of \"method\": \"qtf\" only");
+    }
+    // Both add the disturbance's quadratic terms for every pair of components (docs/theory.md,
+    // "Slow drift in irregular seas"): the slow drift would be counted twice.
+    if (d.quadratic_velocity == "total")
+      r.fail("cannot be combined with \"quadratic_velocity\": \"total\", which already adds the diffraction and "
+             "radiation quadratic terms of every pair of wave components (the slow drift would be counted twice)");
+  }
+  // ---- end slow drift ----
   return d;
 }
 
@@ -476,6 +504,9 @@ BodySceneDef parseBody(const Field& f, const std::string& base_dir, std::size_t 
     if (b.database.empty()) f["database"].fail("must be a file path, \"auto\" or an object {\"file\": ...}");
     if (b.database != "auto") b.database = resolvePath(base_dir, b.database);
   }
+  if (!b.forces.second_order_qtf.empty()) b.forces.second_order_qtf = resolvePath(base_dir, b.forces.second_order_qtf);
+  if (b.forces.second_order == "newman" && b.database.empty())
+    f["forces"]["second_order"].fail("\"newman\" needs the body's hydrodynamic \"database\" (its mean drift)");
   if ((b.forces.radiation != "none" || b.forces.diffraction) && b.database.empty())
     f["forces"].fail("asks for radiation or diffraction, which need a hydrodynamic \"database\" for the body");
   if (b.forces.quadratic_velocity == "total" && b.database.empty())

@@ -14,7 +14,9 @@
 #include "bhydro/database_cache.h"
 #include "bhydro/database_io.h"
 #include "bhydro/diffraction_model.h"
+#include "bhydro/qtf_io.h"
 #include "bhydro/radiation_kernel.h"
+#include "bhydro/second_order_model.h"
 #include "bhydro/radiation_models.h"
 #include "bhydro/state_space_fit.h"
 #include "bullet_conversions.h"
@@ -397,6 +399,37 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
   return db;
 }
 
+// forces.second_order (docs/scene-format.md): the slow drift of an irregular sea from the
+// database's mean drift (Newman) or a difference-frequency QTF file, moments about the CG; `db`
+// is the body's database moved to the CG (null without one).
+void addSecondOrderModel(FloatingBody& fb, const BodySceneDef& b, const HydroDatabase* db, const std::string& where,
+                         const WaveField& waves) {
+  const BodyForcesDef& f = b.forces;
+  if (f.second_order == "none") return;
+  std::unique_ptr<SecondOrderModel> model;
+  try {
+    if (f.second_order == "newman") {
+      if (!db) throw Error("\"newman\" needs the body's \"database\"");
+      const DriftSource source = f.second_order_drift == "near_field"  ? DriftSource::kNearField
+                                 : f.second_order_drift == "far_field" ? DriftSource::kFarField
+                                                                       : DriftSource::kAuto;
+      model = std::make_unique<SecondOrderModel>(SecondOrderModel::newman(*db, waves, source));
+    } else {
+      DifferenceQtf qtf = loadDifferenceQtf(f.second_order_qtf);
+      qtf.moveReferencePoint(b.cg);
+      model = std::make_unique<SecondOrderModel>(SecondOrderModel::fromQtf(qtf, waves));
+    }
+  } catch (const Error& e) {
+    throw Error(where + ".forces.second_order: " + e.what());
+  }
+  // The tables' phases are referred to the mesh origin (as the database's).
+  model->setPhaseOrigin(fb.meshToBody().toWorld(Vec3::Zero()));
+  if (model->uncoveredEnergyFraction() > 0.01)
+    std::fprintf(stderr, "bhydro: warning: %s.forces.second_order: %.0f %% of the sea's wave energy lies outside the table's frequencies\n",
+                 where.c_str(), 100.0 * model->uncoveredEnergyFraction());
+  fb.addForceModel(std::move(model));
+}
+
 // forces.roll_damping {"method": "ikeda"}: the estimate at the given roll period, or at the
 // natural one, 2 pi sqrt((I44 + A44) / C44) with the inertia the simulation integrates (the
 // body's I44, plus A44(inf) when radiation puts it in) and C44 of the hull at rest.
@@ -613,6 +646,7 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     }
     std::optional<HydroDatabase> db;
     if (!b.database.empty()) db = addDatabaseModels(fb, b, mesh, def.inertia, scene_, where, hydro_->waves());
+    addSecondOrderModel(fb, b, db ? &*db : nullptr, where, hydro_->waves());
     if (b.forces.roll_ikeda) {
       roll_damping_reports_.push_back(ikedaRollDamping(fb, b, mesh, def.inertia, db ? &*db : nullptr, scene_, where));
       const IkedaRollDamping& e = roll_damping_reports_.back().estimate;

@@ -107,3 +107,41 @@ void amplitudeSpectrum(const std::vector<double>& samples, double dt, std::vecto
 }
 
 }  // namespace bhydro
+
+namespace bhydro {
+
+void welchSpectrum(const std::vector<double>& samples, double dt, std::size_t segment, std::vector<double>& omega,
+                   std::vector<double>& density) {
+  const std::size_t n = samples.size();
+  if (!(dt > 0) || segment < 8 || segment > n)
+    throw Error("Welch spectrum needs dt > 0 and 8 <= segment (" + std::to_string(segment) + ") <= samples (" +
+                std::to_string(n) + ")");
+  // Welch (1967): Hann-windowed segments overlapping by half, each detrended by its mean; the
+  // one-sided density S(w_k) = 2 |X_k|^2 dt / (2 pi sum w_n^2) so that int_0^inf S dw = variance.
+  std::vector<double> window(segment);
+  double window_power = 0.0;
+  for (std::size_t i = 0; i < segment; ++i) {
+    window[i] = 0.5 * (1.0 - std::cos(2.0 * 3.14159265358979323846 * double(i) / double(segment)));
+    window_power += window[i] * window[i];
+  }
+  const std::size_t bins = segment / 2 + 1;
+  omega.assign(bins, 0.0);
+  density.assign(bins, 0.0);
+  for (std::size_t k = 0; k < bins; ++k) omega[k] = 2.0 * 3.14159265358979323846 * double(k) / (double(segment) * dt);
+  std::size_t count = 0;
+  std::vector<double> piece(segment);
+  for (std::size_t start = 0; start + segment <= n; start += segment / 2, ++count) {
+    double mean = 0.0;
+    for (std::size_t i = 0; i < segment; ++i) mean += samples[start + i];
+    mean /= double(segment);
+    for (std::size_t i = 0; i < segment; ++i) piece[i] = (samples[start + i] - mean) * window[i];
+    const auto X = realFft(piece);
+    for (std::size_t k = 0; k < bins; ++k) {
+      const double one_sided = (k == 0 || 2 * k == segment) ? 1.0 : 2.0;
+      density[k] += one_sided * std::norm(X[k]) * dt / (2.0 * 3.14159265358979323846 * window_power);
+    }
+  }
+  for (double& d : density) d /= double(count);
+}
+
+}  // namespace bhydro
