@@ -62,7 +62,7 @@ DifferenceQtf syntheticQtfTable() {
 
 TEST(SecondOrderModelTest, BichromaticNewmanForceIsTheMeanOfTheTwoDrifts) {
   const HydroDatabase db = driftDatabase({0.0});
-  const double A1 = 1.2, A2 = 0.8, w1 = 0.7, w2 = 0.82, p1 = 0.3, p2 = -1.1;
+  const double A1 = 1.2, A2 = 0.8, w1 = 0.7, w2 = 0.825, p1 = 0.3, p2 = -1.1;  // on the table's grid
   WaveFieldSettings s;
   std::vector<WaveComponent> comps(2);
   comps[0] = {A1, w1, w1 * w1 / s.gravity, 0.0, p1};
@@ -167,7 +167,7 @@ BandCheck slowDriftBands(bool use_qtf) {
   const SecondOrderModel model =
       use_qtf ? SecondOrderModel::fromQtf(syntheticQtfTable(), waves) : SecondOrderModel::newman(driftDatabase({0.0}), waves);
   const double dt = 1.0;
-  const std::size_t n = 1 << 15;  // 9 h of record
+  const std::size_t n = 1 << 16;  // 18 h of record
   std::vector<double> f(n);
   BandCheck out;
   for (std::size_t k = 0; k < n; ++k) {

@@ -66,6 +66,7 @@ class SecondOrderModel : public ForceModel {
   bool axisymmetric_ = false;     // one heading: the force is turned with the relative heading
   bool full_circle_ = false;
   std::vector<bool> covered_;     // [component]
+  std::vector<double> kx_, ky_;   // [component] k cos(beta), k sin(beta), rad/m
   double uncovered_energy_ = 0.0;
   Vec3 phase_origin_ = Vec3::Zero();
   // Newman: [component][heading] the three dofs of D at the component's frequency.

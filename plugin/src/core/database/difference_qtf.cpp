@@ -1,6 +1,7 @@
 // The difference-frequency QTF table (bhydro/difference_qtf.h).
 #include "bhydro/difference_qtf.h"
 
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 

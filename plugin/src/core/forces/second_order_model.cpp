@@ -45,10 +45,6 @@ bool insideRange(const std::vector<double>& grid, double w) {
   return w >= grid.front() * (1 - 1e-12) && w <= grid.back() * (1 + 1e-12);
 }
 
-// The incident-wave phase theta_i = k_i (x cos b_i + y sin b_i) + phase_i - w_i t of a component.
-double wavePhase(const WaveComponent& c, const Vec3& x, double t) {
-  return c.wavenumber * (x.x() * std::cos(c.heading) + x.y() * std::sin(c.heading)) + c.phase - c.omega * t;
-}
 
 // Surge and sway of a heading-frame force turned by `angle` about z (yaw unchanged).
 Vec3 turned(const Vec3& f, double angle) {
@@ -86,6 +82,8 @@ SecondOrderModel SecondOrderModel::newman(const HydroDatabase& db, const WaveFie
   for (const WaveComponent& c : waves.components()) {
     const bool inside = insideRange(db.omega, c.omega);
     m.covered_.push_back(inside);
+    m.kx_.push_back(c.wavenumber * std::cos(c.heading));
+    m.ky_.push_back(c.wavenumber * std::sin(c.heading));
     const Bracket b = frequencyBracket(db.omega, c.omega);
     std::vector<Vec3> at_heading;
     for (std::size_t h = 0; h < db.heading.size(); ++h) {
@@ -124,6 +122,8 @@ SecondOrderModel SecondOrderModel::fromQtf(const DifferenceQtf& qtf, const WaveF
   for (std::size_t i = 0; i < n; ++i) {
     const bool inside = insideRange(qtf.omega, comps[i].omega);
     m.covered_.push_back(inside);
+    m.kx_.push_back(comps[i].wavenumber * std::cos(comps[i].heading));
+    m.ky_.push_back(comps[i].wavenumber * std::sin(comps[i].heading));
     at[i] = frequencyBracket(qtf.omega, comps[i].omega);
     total += comps[i].amplitude * comps[i].amplitude;
     if (!inside) outside += comps[i].amplitude * comps[i].amplitude;
@@ -158,6 +158,10 @@ Vec6 SecondOrderModel::force(const WaveField& waves, double t, const Vec3& x, do
   if (comps.size() != covered_.size())
     throw Error("second_order model: the wave field changed after the model was built");
   const double ramp = waves.ramp(t);
+  // The incident-wave phase theta_i = k_i (x cos b_i + y sin b_i) + phase_i - w_i t.
+  auto wavePhase = [&](const WaveComponent& c, std::size_t i) {
+    return kx_[i] * x.x() + ky_[i] * x.y() + c.phase - c.omega * t;
+  };
   if (!use_qtf_) {
     // Newman (1974) in its arithmetic-mean form T_ij = (D_i + D_j) / 2: the double sum
     // sum_ij A_i A_j (D_i + D_j)/2 cos(theta_i - theta_j) = Re{ Z_D conj(Z) } exactly.
@@ -166,7 +170,7 @@ Vec6 SecondOrderModel::force(const WaveField& waves, double t, const Vec3& x, do
     for (std::size_t i = 0; i < comps.size(); ++i) {
       if (!covered_[i]) continue;
       const WaveComponent& c = comps[i];
-      const Complex z = std::polar(ramp * c.amplitude, wavePhase(c, x, t));
+      const Complex z = std::polar(ramp * c.amplitude, wavePhase(c, i));
       const double relative = c.heading - yaw;
       Vec3 D;
       if (axisymmetric_) {
@@ -184,7 +188,8 @@ Vec6 SecondOrderModel::force(const WaveField& waves, double t, const Vec3& x, do
   const Eigen::Index n = Eigen::Index(comps.size());
   Eigen::VectorXcd z = Eigen::VectorXcd::Zero(n);
   for (Eigen::Index i = 0; i < n; ++i)
-    if (covered_[std::size_t(i)]) z[i] = std::polar(ramp * comps[std::size_t(i)].amplitude, wavePhase(comps[std::size_t(i)], x, t));
+    if (covered_[std::size_t(i)])
+      z[i] = std::polar(ramp * comps[std::size_t(i)].amplitude, wavePhase(comps[std::size_t(i)], std::size_t(i)));
   const Eigen::VectorXcd zc = z.conjugate();
   auto quadratic = [&](std::size_t h) {
     Vec3 f;
