@@ -47,7 +47,8 @@ class SecondOrderModel : public ForceModel {
   Wrench compute(const ForceContext& context) override;
   // The force at time t (surge, sway, yaw moment; heave, roll, pitch zero) in the body's yawed
   // axes, with the wave phases at `phase_point` (world, z ignored) and body yaw `yaw`: what
-  // compute() applies, for tests and frequency-domain checks without a Bullet scene.
+  // compute() applies, for tests and frequency-domain checks without a Bullet scene. Not
+  // thread-safe on one model (it caches the heading intervals): one model per body.
   Vec6 force(const WaveField& waves, double t, const Vec3& phase_point, double yaw) const;
 
   // Where the database's wave phases are referred to, in body axes from the CG (as
@@ -67,6 +68,15 @@ class SecondOrderModel : public ForceModel {
   bool full_circle_ = false;
   std::vector<bool> covered_;     // [component]
   std::vector<double> kx_, ky_;   // [component] k cos(beta), k sin(beta), rad/m
+  // Newman: the heading interval of each component's relative heading at the last call (a cache:
+  // the yaw moves little between substeps, so the interval is usually the same).
+  struct HeadingCache {
+    std::size_t interval = 0;
+    double relative = 0.0;  // rad, wrapped into the table's range
+    bool valid = false;
+  };
+  mutable std::vector<HeadingCache> heading_cache_;
+  mutable double cached_yaw_ = 0.0;
   double uncovered_energy_ = 0.0;
   Vec3 phase_origin_ = Vec3::Zero();
   // Newman: [component][heading] the three dofs of D at the component's frequency.

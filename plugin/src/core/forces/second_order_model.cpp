@@ -96,6 +96,7 @@ SecondOrderModel SecondOrderModel::newman(const HydroDatabase& db, const WaveFie
     if (!inside) outside += c.amplitude * c.amplitude;
   }
   m.uncovered_energy_ = total > 0 ? outside / total : 0.0;
+  m.heading_cache_.assign(m.covered_.size(), HeadingCache{});
   return m;
 }
 
@@ -176,12 +177,24 @@ Vec6 SecondOrderModel::force(const WaveField& waves, double t, const Vec3& x, do
       if (axisymmetric_) {
         D = turned(drift_[i][0], relative - heading_[0]);
       } else {
-        const Bracket b = headingBracket(heading_, relative, full_circle_);
-        D = b.f == 0.0 ? drift_[i][b.i] : Vec3((1.0 - b.f) * drift_[i][b.i] + b.f * drift_[i][b.i + 1]);
+        // The relative heading moves by the yaw's change since the last call: while it stays in
+        // its interval only the fraction is new (no wrapping, no search).
+        HeadingCache& hc = heading_cache_[i];
+        const double moved = hc.relative - (yaw - cached_yaw_);
+        Bracket b;
+        if (hc.valid && moved >= heading_[hc.interval] && moved <= heading_[hc.interval + 1]) {
+          b = {hc.interval, (moved - heading_[hc.interval]) / (heading_[hc.interval + 1] - heading_[hc.interval])};
+          hc.relative = moved;
+        } else {
+          b = headingBracket(heading_, relative, full_circle_);
+          hc = {b.i, heading_[b.i] + b.f * (heading_[b.i + 1] - heading_[b.i]), b.f > 0.0 && b.f < 1.0};
+        }
+        D = Vec3((1.0 - b.f) * drift_[i][b.i] + b.f * drift_[i][b.i + 1]);
       }
       Z += z;
       ZD += D.cast<Complex>() * z;
     }
+    cached_yaw_ = yaw;
     return fromSurgeSwayYaw((ZD * std::conj(Z)).real());
   }
   // Full QTF: F = Re{ z^T T conj(z) }, z_i = A_i exp(i theta_i), for each applied dof.
