@@ -91,7 +91,11 @@ TEST(BemQtfTest, OffDiagonalTendsToTheDiagonal) {
   const DifferenceQtf q = solveDifferenceQtf(hull, o);
   const double d = q.values[0][0][0][0].real();
   EXPECT_NEAR(std::abs(q.values[0][0][1][0]), d, 0.01 * std::abs(d));
-  EXPECT_GT(std::abs(std::abs(q.values[0][0][2][0]) - d), 0.01 * std::abs(d));
+  // Newman's approximation, the mean of the two drifts, is close to it for a 10 % separation
+  // (the slow-drift regime), though not equal (T is complex off the diagonal).
+  const double newman = 0.5 * (d + q.values[0][2][2][0].real());
+  EXPECT_NEAR(std::abs(q.values[0][0][2][0]), std::abs(newman), 0.25 * std::abs(newman));
+  EXPECT_GT(std::abs(q.values[0][0][2][0].imag()), 1e-4 * std::abs(d));
 }
 
 }  // namespace
