@@ -66,10 +66,12 @@ TEST(SecondOrderSceneTest, NewmanAndQtfGiveTheMeanDriftInARegularWave) {
   double a = 0.0;
   const double newman = meanSecondOrderSurge(parseScene(sphereScene(db_path, R"({"method": "newman"})"), "newman"), w, &a);
   EXPECT_NEAR(newman, a * a * driftAt(w), 1e-3 * a * a * driftAt(w));
-  // The QTF file alone (no database); WAMIT's rounding of the written values.
-  const double qtf =
-      meanSecondOrderSurge(parseScene(sphereScene("", R"({"method": "qtf", "qtf": ")" + qtf_path + R"("})"), "qtf"), w, &a);
-  EXPECT_NEAR(qtf, a * a * driftAt(w), 1e-3 * a * a * driftAt(w));
+  // The QTF file alone (no database), at one of its frequencies (between them the diagonal is
+  // interpolated bilinearly with the neighbouring off-diagonal values, docs/theory.md).
+  const double w_node = 3.0;
+  const double qtf = meanSecondOrderSurge(
+      parseScene(sphereScene("", R"({"method": "qtf", "qtf": ")" + qtf_path + R"("})"), "qtf"), w_node, &a);
+  EXPECT_NEAR(qtf, a * a * driftAt(w_node), 1e-3 * a * a * driftAt(w_node));
 }
 
 void expectSceneError(const std::string& scene, const std::string& part) {
