@@ -139,6 +139,14 @@ int run(const Options& o) {
     std::cerr << "bhydro: warning: the CG (" << o.cg << ") lies outside the hull '" << o.mesh << "'\n";
   }
   bem::validateBemOptions(b);
+  // ---- slow drift (branch slow-drift): refuse a QTF file name before the solve ----
+  if (!o.qtf.empty()) {
+    const std::size_t dot = o.qtf.find_last_of('.');
+    const std::string ext = dot == std::string::npos ? "" : o.qtf.substr(dot);
+    if (ext != ".json" && ext != ".12d" && ext != ".dat")
+      throw Error("--qtf '" + o.qtf + "': the extension must be .json, .12d (WAMIT) or .dat (NEMOH)");
+  }
+  // ---- end slow drift ----
   HydroDatabase db;
   if (launchedByMpi()) {  // the frequencies over the MPI ranks, rank 0 writes (bem_mpi.h)
 #ifdef BHYDRO_HAVE_MPI
