@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "bhydro/error.h"
 #include "bhydro/spectral_analysis.h"
 
 namespace bhydro {
@@ -50,6 +51,27 @@ TEST(SpectralAnalysisTest, AmplitudeSpectrumPeaksAtTheSignalFrequency) {
     if (amp[k] > amp[peak]) peak = k;
   EXPECT_NEAR(omega[peak], M_PI, 0.01);
   EXPECT_NEAR(amp[peak], 2.0, 0.01);
+}
+
+// Welch's density integrates to the variance (two sinusoids, amplitudes 2 and 0.5: 2 + 0.125),
+// each line's power sits at its frequency, and a bad segment length is an error.
+TEST(SpectralAnalysisTest, WelchDensityIntegratesToTheVarianceAtTheRightFrequencies) {
+  std::vector<double> x, omega, density;
+  const double dt = 0.1, w1 = 1.3, w2 = 4.0;
+  for (int j = 0; j < 40000; ++j) x.push_back(3.0 + 2.0 * std::sin(w1 * j * dt) + 0.5 * std::cos(w2 * j * dt + 1.0));
+  welchSpectrum(x, dt, 1024, omega, density);
+  const double dw = omega[1] - omega[0];
+  double total = 0.0, near1 = 0.0, near2 = 0.0;
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    total += density[k] * dw;
+    if (std::abs(omega[k] - w1) < 4 * dw) near1 += density[k] * dw;
+    if (std::abs(omega[k] - w2) < 4 * dw) near2 += density[k] * dw;
+  }
+  EXPECT_NEAR(total, 2.125, 0.01 * 2.125);
+  EXPECT_NEAR(near1, 2.0, 0.02 * 2.0);
+  EXPECT_NEAR(near2, 0.125, 0.02 * 0.125);
+  EXPECT_THROW(welchSpectrum(x, dt, 4, omega, density), Error);
+  EXPECT_THROW(welchSpectrum(x, dt, x.size() + 1, omega, density), Error);
 }
 
 }  // namespace
