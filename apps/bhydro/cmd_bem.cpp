@@ -38,6 +38,9 @@ struct Options {
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
   bool quiet = false;
+  // --- drift-fd (issue 12): middle-field drift ---
+  bool middle_field = false;
+  // --- end drift-fd ---
   // ---- slow drift (branch slow-drift) ----
   std::string qtf;  // difference-frequency QTF output file (empty: none)
   // ---- end slow drift ----
@@ -127,6 +130,9 @@ int run(const Options& o) {
   b.lid = o.lid == "auto";
   b.use_symmetry = o.symmetry == "auto";
   b.source = "bhydro bem " + o.mesh;
+  // --- drift-fd (issue 12): middle-field drift ---
+  b.middle_field = o.middle_field;
+  // --- end drift-fd ---
 
   MeshValidationOptions v;
   v.require_closed = true;  // the hydrostatics and the waterline need a closed hull
@@ -195,6 +201,10 @@ const bool registered = registerCommand(
        app.add_option("--density", o->density, "Water density, kg/m^3");
        app.add_option("--gravity", o->gravity, "Gravity, m/s^2");
        app.add_flag("--quiet", o->quiet, "No progress bar");
+       // --- drift-fd (issue 12): middle-field drift ---
+       app.add_flag("--middle-field", o->middle_field,
+                    "Also the middle-field (control-surface) drift F_x, F_y, M_z: drift_middle_field (infinite depth)");
+       // --- end drift-fd ---
        // ---- slow drift (branch slow-drift) ----
        app.add_option("--qtf", o->qtf,
                       "Also the difference-frequency QTF (near-field quadratic part, docs/theory-bem.md) to FILE.json, "

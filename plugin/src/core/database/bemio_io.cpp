@@ -20,6 +20,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "isolated_read.h"
 #include "bhydro/radiation_kernel.h"
 #include "h5_util.h"
 
@@ -183,6 +184,12 @@ void saveDatabaseBemio(const HydroDatabase& db, const std::string& path) {
                    "Value of mean drift force (pressure integration)");
     writeExact(f, kHc + "/mean_drift/pressure_integration/val", {6, nh, nf}, packTable(db.drift_near_field, nh, nf, 1.0, real));
   }
+  if (!db.drift_middle_field.empty()) {
+    f.writeDoubles(kHc + "/mean_drift/control_surface/val", {6, nh, nf},
+                   packTable(db.drift_middle_field, nh, nf, rho * g, real).data(),
+                   "Value of mean drift force (control surface)");
+    writeExact(f, kHc + "/mean_drift/control_surface/val", {6, nh, nf}, packTable(db.drift_middle_field, nh, nf, 1.0, real));
+  }
 
   // bullet-hydro extension (SI, exp(-i w t)).
   f.writeString("/bullet_hydro/time_convention", "exp(-i omega t)");
@@ -318,9 +325,8 @@ std::vector<std::vector<Vec6>> readReal(const h5::File& f, const std::string& ds
   return t;
 }
 
-}  // namespace
-
-MultiBodyDatabase readBemio(const std::string& path) {
+// The reader proper; readBemio runs it in a child process first (isolated_read.h).
+MultiBodyDatabase readBemioInProcess(const std::string& path) {
   h5::File f(path, h5::File::Mode::kRead);
   MultiBodyDatabase db;
   db.source = path;
@@ -409,8 +415,11 @@ MultiBodyDatabase readBemio(const std::string& path) {
     place(db.diffraction, readComplex(f, hc + "/excitation/scattering", nh, nf, sX, true), b);
     placeReal(db.drift_far_field, readReal(f, hc + "/mean_drift/momentum_conservation/val", nh, nf, sX), b);
     auto near = readReal(f, hc + "/mean_drift/pressure_integration/val", nh, nf, sX);
-    if (near.empty()) near = readReal(f, hc + "/mean_drift/control_surface/val", nh, nf, sX);
+    auto middle = readReal(f, hc + "/mean_drift/control_surface/val", nh, nf, sX);
+    // A file with the control surface alone (as some BEMIO writers produce): also the near field.
+    if (near.empty()) near = middle;
     placeReal(db.drift_near_field, near, b);
+    placeReal(db.drift_middle_field, middle, b);
     const std::string pr = body + "/properties";
     if (f.exists(pr + "/name") && f.isString(pr + "/name")) props.name = f.readString(pr + "/name");
     if (f.exists(pr + "/cg")) {
@@ -441,6 +450,14 @@ MultiBodyDatabase readBemio(const std::string& path) {
     place(db.rao, readComplex(f, "/bullet_hydro/rao", nh, nf, 1.0, false), 0);
   }
   db.validate();
+  return db;
+}
+
+}  // namespace
+
+MultiBodyDatabase readBemio(const std::string& path) {
+  MultiBodyDatabase db;
+  tryInChildProcess(path, "BEMIO HDF5", [&] { db = readBemioInProcess(path); });
   return db;
 }
 
