@@ -12,6 +12,7 @@
 #include "bhydro/bem_green_function.h"
 #include "bhydro/bem_green_function_finite_depth.h"
 #include "bhydro/bem_solver.h"
+#include "bhydro/hydro_database.h"
 #include "bhydro/mesh_generators.h"
 #include "bhydro/wetted_surface.h"
 
@@ -63,6 +64,84 @@ BENCHMARK(BM_BemFrequency)
     ->Args({14, 24, 1, 0})->Args({26, 40, 1, 0})->Args({36, 56, 1, 0})
     ->Args({26, 40, 0, 3})->Args({26, 40, 1, 3})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// bhydro bem's whole per-frequency work (solveHydroDatabase: assembly, LU and refinement, 6
+// radiation problems and 1 heading, RAOs, far- and near-field drift), irregular-frequency removal
+// on, no symmetry, as in the comparison with Capytaine (issue 13): the 1104-panel hemisphere
+// (sphere R = 1, 24 x 48) and a 2256-panel vertical cylinder (R = 1, T = 1, 48 around, 12 side
+// rows, 12 keel rings), two frequencies (KR = 1 and 1.5) per iteration, without A(0) and A(inf).
+// Second argument: 1 the reference path (BemOptions::reference_path: the code before the
+// speed-ups, frequencies one after the other), 0 today's. Counters: seconds per frequency.
+// Wall time (real) and the CPU time of the whole process (both threads) are reported.
+TriangleMesh databaseHull(int which) {
+  if (which == 0) return makeSphere(1.0, 24, 48);
+  CylinderSpec c;
+  c.circumferential = 48;
+  c.side_submerged = 12;
+  c.bottom_rings = 12;
+  return makeVerticalCylinder(c);
+}
+
+void BM_BemDatabasePerFrequency(benchmark::State& state) {
+  const TriangleMesh hull = databaseHull(int(state.range(0)));
+  bem::BemOptions o;
+  o.use_symmetry = false;
+  o.lid = true;
+  o.compute_limits = false;
+  o.reference_path = state.range(1) != 0;
+  o.omega = {std::sqrt(1.0 * 9.81), std::sqrt(1.5 * 9.81)};
+  o.heading = {0.0};
+  o.reference_point = Vec3(0.0, 0.0, -0.3);
+  o.mass.diagonal() << 2100.0, 2100.0, 2100.0, 600.0, 600.0, 700.0;
+  (void)bem::waveTerms(1.0, 1.0);  // tables built outside the timing
+  for (auto _ : state) {
+    const HydroDatabase db = bem::solveHydroDatabase(hull, o);
+    benchmark::DoNotOptimize(db.added_mass[0](2, 2));
+  }
+  state.counters["panels"] = double(bem::PanelMesh::fromTriangles(immersedMesh(hull)).count());
+  state.counters["frequencies"] = double(o.omega.size());
+}
+BENCHMARK(BM_BemDatabasePerFrequency)
+    ->Args({0, 1})->Args({0, 0})->Args({1, 1})->Args({1, 0})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1);
+
+// One frequency (KR = 1, 6 radiation problems + 1 heading, lid on, no symmetry) on hemispheres of
+// about 1000, 2000, 4000, 8000 and 20000 panels: second argument 0 the dense LU, 1 the fast solver
+// (hierarchical matrices by ACA + GMRES). Counters: GMRES iterations, compression (stored
+// entries / N^2), and the time per N^2 (dense assembly) or per N log2 N (fast).
+void BM_BemSolverScaling(benchmark::State& state) {
+  const int n_lat = int(state.range(0)), n_lon = 2 * n_lat;
+  const bool fast = state.range(1) != 0;
+  bem::BemOptions o;
+  o.use_symmetry = false;
+  o.solver = fast ? bem::BemLinearSolver::fast : bem::BemLinearSolver::dense;
+  std::vector<WaterlineSegment> waterline;
+  bem::BemSolver s(bem::PanelMesh::fromTriangles(immersedMesh(makeSphere(1.0, n_lat, n_lon), &waterline)), o);
+  std::vector<double> sizes = s.panels().size;
+  std::sort(sizes.begin(), sizes.end());
+  s.setLidPoints(bem::lidPoints(waterline, 1.5 * sizes[sizes.size() / 2]));
+  (void)bem::waveTerms(1.0, 1.0);
+  s.prepareAssembly();  // the dense path's frequency-independent part, kept between frequencies
+  double iterations = 0.0, compression = 0.0, seconds = 0.0;
+  for (auto _ : state) {
+    const bem::FrequencyResult r = s.solveFrequency(std::sqrt(9.81), {0.0});
+    benchmark::DoNotOptimize(r.added_mass(2, 2));
+    iterations = r.iterations;
+    compression = r.compression;
+    seconds += r.assembly_seconds + r.solve_seconds;
+  }
+  const double n = double(s.panels().count());
+  seconds /= double(state.iterations());
+  state.counters["panels"] = n;
+  state.counters["iterations"] = iterations;
+  state.counters["compression"] = compression;
+  state.counters["ns_per_N2"] = 1e9 * seconds / (n * n);
+  state.counters["ns_per_NlogN"] = 1e9 * seconds / (n * std::log2(n));
+}
+BENCHMARK(BM_BemSolverScaling)
+    ->Args({22, 0})->Args({22, 1})->Args({32, 0})->Args({32, 1})->Args({44, 0})->Args({44, 1})
+    ->Args({64, 1})->Args({100, 1})
+    ->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime()->Iterations(1);
 
 // The finite-depth Green function: the per-frequency table, and one evaluation (R spread over
 // the table and the series ranges).

@@ -1,5 +1,6 @@
 // bhydro bem MESH --cg X,Y,Z [--depth inf|METRES] --omega W0:W1:N [--heading DEG,...]
 //                 [--mass KG --gyration KXX,KYY,KZZ] [--lid auto|none] [--symmetry auto|none]
+//                 [--solver dense|fast|auto]
 //                 --out FILE.json|FILE.h5
 // Frequency-domain panel solver (docs/theory-bem.md): radiation and diffraction on the immersed
 // part of a closed hull (calm water at z = 0 of the mesh), written as a hydrodynamic database.
@@ -32,6 +33,7 @@ struct Options {
   std::string gyration;
   std::string lid = "auto";
   std::string symmetry = "auto";
+  std::string solver = "auto";
   std::string out;
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
@@ -91,7 +93,12 @@ int run(const Options& o) {
   if (o.lid != "auto" && o.lid != "none") throw Error("--lid must be 'auto' or 'none', got '" + o.lid + "'");
   if (o.symmetry != "auto" && o.symmetry != "none")
     throw Error("--symmetry must be 'auto' or 'none', got '" + o.symmetry + "'");
+  if (o.solver != "auto" && o.solver != "dense" && o.solver != "fast")
+    throw Error("--solver must be 'dense', 'fast' or 'auto', got '" + o.solver + "'");
   bem::BemOptions b;
+  b.solver = o.solver == "dense" ? bem::BemLinearSolver::dense
+             : o.solver == "fast" ? bem::BemLinearSolver::fast
+                                  : bem::BemLinearSolver::automatic;
   checkWaterOptions(o.density, o.gravity);
   b.density = o.density;
   b.gravity = o.gravity;
@@ -169,6 +176,9 @@ const bool registered = registerCommand(
        app.add_option("--lid", o->lid, "Irregular-frequency removal: auto (null-field points on the interior waterplane, default) or none");
        app.add_option("--symmetry", o->symmetry,
                       "Planar symmetries y = 0, x = 0 of the immersed mesh: auto (used when the mesh has them, default) or none");
+       app.add_option("--solver", o->solver,
+                      "Linear solver: dense (LU), fast (hierarchical matrices + GMRES, for large meshes) or auto "
+                      "(fast above 4000 panels per symmetry class, default)");
        app.add_option("--out", o->out, "Output database FILE.json or FILE.h5")->required();
        app.add_option("--density", o->density, "Water density, kg/m^3");
        app.add_option("--gravity", o->gravity, "Gravity, m/s^2");

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -13,6 +14,10 @@
 #include "bhydro/wetted_surface.h"
 
 namespace bhydro::bem {
+
+namespace detail {
+struct RankineCache;  // rankine_cache.h
+}
 
 // The immersed hull as flat triangular panels (outward normals, into the water).
 struct PanelMesh {
@@ -49,6 +54,15 @@ struct PanelSymmetry {
 // rules that plane out).
 PanelSymmetry detectSymmetry(const PanelMesh& panels, double tolerance = 1e-8);
 
+// The linear solver of the panel method: dense LU (48 N^2 bytes, O(N^3) time), or fast:
+// hierarchical matrices by adaptive cross approximation solved by GMRES (O(N log N) memory and
+// time per iteration; docs/theory-bem.md, sec. 11); automatic: fast above kFastSolverPanels
+// unknowns (after the symmetry reduction), dense below.
+enum class BemLinearSolver { dense, fast, automatic };
+constexpr std::size_t kFastSolverPanels = 4000;
+// The fast solver's limit (its memory grows about as N log N: some 3 GB at 20000 panels).
+constexpr std::size_t kMaxFastSolverPanels = 40000;
+
 struct BemOptions {
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
@@ -74,6 +88,20 @@ struct BemOptions {
   // results (to round-off) in a half or a quarter of the assembly and an eighth or a sixteenth of
   // the factorisation time.
   bool use_symmetry = true;
+  // false (default): the frequency-independent Rankine part of the influence matrices is kept
+  // (16 N^2 bytes more) and reused at every frequency (the same matrices to the last bit), and the
+  // null-field rows of the lid enter the single-precision factorisation as a rank-N_L update and
+  // the double-precision refinement as a product (results within 1e-12 of the reference).
+  // true: the earlier path, for checks: all recomputed at each frequency, the rank update formed
+  // in double precision in the dense matrix, and solveHydroDatabase's frequencies one after the
+  // other (docs/performance-bem.md).
+  bool reference_path = false;
+  BemLinearSolver solver = BemLinearSolver::automatic;
+  // Fast solver: relative accuracy of each compressed block (adaptive cross approximation) and
+  // the relative residual at which GMRES stops; 1e-5 and 1e-8 keep the coefficients within 1e-4
+  // of the dense solver's (tests/bem_fast_solver_test.cpp).
+  double fast_block_tolerance = 1e-5;
+  double fast_gmres_tolerance = 1e-8;
   std::string source = "bhydro bem";
 };
 
@@ -90,6 +118,10 @@ struct FrequencyResult {
   Eigen::MatrixXcd diffraction_potential;  // N x headings, per unit wave amplitude
   double assembly_seconds = 0.0;           // wall time: influence matrices
   double solve_seconds = 0.0;              // wall time: LU factorisation and solves
+  // Fast solver: the largest number of GMRES iterations over the right-hand sides (0: dense LU),
+  // and the entries stored in the hierarchical matrices over N^2.
+  int iterations = 0;
+  double compression = 0.0;
 };
 
 class BemSolver {
@@ -101,13 +133,23 @@ class BemSolver {
   const Eigen::MatrixXd& generalisedNormals() const { return normals6_; }
   // The symmetry the solver uses (planes = 0 when BemOptions::use_symmetry is off or none exists).
   const PanelSymmetry& symmetry() const { return symmetry_; }
+  // Whether the fast (hierarchical-matrix, GMRES) solver is used (BemOptions::solver).
+  bool usesFastSolver() const { return fast_; }
+
+  // Computes now the frequency-independent (Rankine) part of the influence matrices that the first
+  // solveFrequency or solvePotentials would otherwise compute (on all threads; kept for every
+  // later frequency). Optional; solveHydroDatabase calls it before solving frequencies in parallel.
+  void prepareAssembly() const {
+    if (!fast_) (void)rankineCache();
+  }
 
   FrequencyResult solveFrequency(double omega, const std::vector<double>& headings) const;
   // The panel potentials (N x columns) for any normal velocities vn (N x columns) at frequency
   // omega, with the lid and the symmetry: what solveFrequency does for its 6 modes and headings,
   // for the modes of several bodies in one panel mesh (bem_multibody.h). Wall times optional.
   Eigen::MatrixXcd solvePotentials(double omega, const Eigen::MatrixXcd& vn, double* assembly_seconds = nullptr,
-                                   double* solve_seconds = nullptr) const;
+                                   double* solve_seconds = nullptr, int* iterations = nullptr,
+                                   double* compression = nullptr) const;
   // The same at w -> 0 (image_sign +1, infinite depth only) and w -> inf (-1), real.
   Eigen::MatrixXd solveLimitPotentials(double image_sign, const Eigen::MatrixXd& vn) const;
   // Points on the interior free surface (z = 0 inside the waterline) for irregular-frequency
@@ -149,6 +191,10 @@ class BemSolver {
 
  private:
   Mat6 limitAddedMass(double image_sign) const;
+  // The frequency-independent Rankine part of the influence matrices (1/r + 1/r1, and 1/r2 in
+  // finite depth), built on first use, thread-safely, and shared by every frequency (and by
+  // copies of the solver, whose panels are the same).
+  const detail::RankineCache& rankineCache() const;
   // Panel potentials for the normal velocities vn (N x columns) by the parity classes of
   // symmetry_; `wave` selects G with the wave part at K, else 1/r + image_sign / r1.
   Eigen::MatrixXcd solveBySymmetry(double K, double image_sign, bool wave, const Eigen::MatrixXcd& vn) const;
@@ -158,6 +204,8 @@ class BemSolver {
   Eigen::MatrixXd normals6_;  // N x 6
   PanelSymmetry symmetry_;
   std::vector<Vec3> lid_points_;
+  std::shared_ptr<detail::RankineCache> rankine_cache_;
+  bool fast_ = false;
 };
 
 // Grid points (spacing `spacing`) strictly inside the waterline loops, at least spacing / 2 from

@@ -21,6 +21,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 
@@ -33,6 +34,9 @@
 #include "bhydro/waves.h"
 #include "bhydro/wetted_surface.h"
 #include "dense_lu.h"
+#include "fast_solver.h"
+#include "frequency_parallel.h"
+#include "rankine_cache.h"
 
 namespace bhydro::bem {
 namespace {
@@ -196,6 +200,56 @@ Eigen::MatrixXcd solveRefined(const Eigen::MatrixXcd& M, const Eigen::MatrixXcd&
   }
   if ((B - M * X).norm() <= 1e-10 * bnorm) return X;
   return Eigen::PartialPivLU<Eigen::MatrixXcd>(M).solve(B);
+}
+
+// The same for M' = M + alpha U V (U: N x N_L, V: N_L x N; the lid's null-field rows, sec. 4 of
+// docs/theory-bem.md) without forming M' in double precision: the rank update is formed in single
+// precision inside the factorisation, and the refinement's residual B - M X - alpha U (V X) costs
+// O(N^2 + N N_L) per right-hand side instead of the O(N^2 N_L) of the dense update.
+Eigen::MatrixXcd solveRefinedLowRank(const Eigen::MatrixXcd& M, const Eigen::MatrixXcd& U, const Eigen::MatrixXcd& V,
+                                     double alpha, const Eigen::MatrixXcd& B) {
+  const int n = int(M.rows()), rank = int(U.cols()), cols = int(B.cols());
+  const detail::FloatLU lu(M.data(), n, U.data(), V.data(), rank, alpha);
+  auto solve = [&](Eigen::MatrixXcd R) {
+    lu.solveInPlace(R.data(), int(R.cols()));
+    return R;
+  };
+  Eigen::MatrixXcd R(n, cols);
+  auto residual = [&](const Eigen::MatrixXcd& X) {
+    detail::residual(M.data(), n, U.data(), V.data(), rank, alpha, X.data(), B.data(), cols, R.data());
+    return R.norm();
+  };
+  Eigen::MatrixXcd X = solve(B);
+  const double bnorm = B.norm();
+  for (int it = 0; it < 8; ++it) {
+    if (residual(X) <= 1e-13 * bnorm) return X;
+    const Eigen::MatrixXcd dX = solve(R);
+    X += dX;
+    if (dX.norm() <= 1e-14 * X.norm()) return X;
+  }
+  if (residual(X) <= 1e-10 * bnorm) return X;
+  Eigen::MatrixXcd full = M;
+  full.noalias() += alpha * (U * V);
+  return Eigen::PartialPivLU<Eigen::MatrixXcd>(full).solve(B);
+}
+
+// The fast solver's settings from the options, and its entries: S_ij and M_ij of
+// solvePotentials (wave part) or solveLimitPotentials (image_sign, no wave part), one at a time.
+detail::FastSolverSettings fastSettings(const BemOptions& o) {
+  detail::FastSolverSettings settings;
+  settings.aca_tolerance = o.fast_block_tolerance;
+  settings.gmres_tolerance = o.fast_gmres_tolerance;
+  return settings;
+}
+
+detail::InfluenceEntries fastEntries(const PanelMesh& m, const WaveKernel& kernel, double image_sign, bool wave,
+                                     double depth) {
+  return [&m, kernel, image_sign, wave, depth](std::size_t i, std::size_t j, Complex& sv, Complex& mv) {
+    Complex g, dg;
+    influence(m, i, j, kernel, image_sign, wave, depth, g, dg);
+    sv = g;
+    mv = (i == j ? Complex(2.0 * kPi, 0.0) : Complex(0.0, 0.0)) - dg;
+  };
 }
 
 double headingOf(const FrequencyResult& r, std::size_t h) {
@@ -366,7 +420,29 @@ void validateBemOptions(const BemOptions& o) {
 
 BemSolver::BemSolver(PanelMesh panels, const BemOptions& options) : panels_(std::move(panels)), options_(options) {
   const std::size_t n = panels_.count();
-  checkPanelBudget(n);
+  if (options_.use_symmetry) symmetry_ = detectSymmetry(panels_);
+  // The fast solver above kFastSolverPanels unknowns per symmetry class (automatic); it solves
+  // the full problem (the symmetry reduction is the dense path's).
+  fast_ = options_.solver == BemLinearSolver::fast ||
+          (options_.solver == BemLinearSolver::automatic && n / symmetry_.groupOrder() > kFastSolverPanels);
+  if (fast_) {
+    symmetry_ = PanelSymmetry{};
+    if (n > kMaxFastSolverPanels) {
+      std::ostringstream os;
+      os << "bem: " << n << " immersed panels, more than the fast solver's limit of " << kMaxFastSolverPanels
+         << ": coarsen the mesh (docs/cli.md, \"Limits\")";
+      throw Error(os.str());
+    }
+    if (!(options_.fast_block_tolerance > 0.0 && options_.fast_block_tolerance < 1.0) ||
+        !(options_.fast_gmres_tolerance > 0.0 && options_.fast_gmres_tolerance < 1.0)) {
+      std::ostringstream os;
+      os << "bem: fast solver tolerances must lie in (0, 1), got block " << options_.fast_block_tolerance
+         << ", GMRES " << options_.fast_gmres_tolerance;
+      throw Error(os.str());
+    }
+  } else {
+    checkPanelBudget(n);
+  }
   if (!(options_.depth == kInfiniteDepth) && !(options_.depth > 0.0 && std::isfinite(options_.depth))) {
     std::ostringstream os;
     os << "bem: water depth " << options_.depth << " m must be positive and finite, or infinite";
@@ -390,7 +466,7 @@ BemSolver::BemSolver(PanelMesh panels, const BemOptions& options) : panels_(std:
     const Vec3 rn = (panels_.centroid[i] - options_.reference_point).cross(nn);
     normals6_.row(i) << nn.x(), nn.y(), nn.z(), rn.x(), rn.y(), rn.z();
   }
-  if (options_.use_symmetry) symmetry_ = detectSymmetry(panels_);
+  rankine_cache_ = std::make_shared<detail::RankineCache>();
 }
 
 Eigen::VectorXcd BemSolver::incidentPotential(double omega, double heading) const {
@@ -594,16 +670,19 @@ FrequencyResult BemSolver::solveFrequency(double omega, const std::vector<double
   Eigen::MatrixXcd vn(n, 6 + nh);
   vn.leftCols(6) = normals6_.cast<Complex>();
   for (std::size_t h = 0; h < nh; ++h) vn.col(6 + h) = -incidentNormalVelocity(omega, headings[h]);
-  double assembly = 0.0, solve = 0.0;
-  Eigen::MatrixXcd phi = solvePotentials(omega, vn, &assembly, &solve);
+  double assembly = 0.0, solve = 0.0, compression = 0.0;
+  int iterations = 0;
+  Eigen::MatrixXcd phi = solvePotentials(omega, vn, &assembly, &solve, &iterations, &compression);
   FrequencyResult r = coefficients(omega, headings, std::move(phi));
   r.assembly_seconds = assembly;
   r.solve_seconds = solve;
+  r.iterations = iterations;
+  r.compression = compression;
   return r;
 }
 
 Eigen::MatrixXcd BemSolver::solvePotentials(double omega, const Eigen::MatrixXcd& vn, double* assembly_seconds,
-                                            double* solve_seconds) const {
+                                            double* solve_seconds, int* iterations, double* compression) const {
   const std::size_t n = panels_.count();
   if (std::size_t(vn.rows()) != n) throw Error("bem: solvePotentials needs one normal velocity row per panel");
   const double K = omega * omega / options_.gravity;
@@ -618,18 +697,57 @@ Eigen::MatrixXcd BemSolver::solvePotentials(double omega, const Eigen::MatrixXcd
   std::optional<FiniteDepthGreenFunction> finite;
   if (std::isfinite(depth)) finite.emplace(K, depth);
   const WaveKernel kernel{K, finite ? &*finite : nullptr};
-  Eigen::MatrixXcd S(n, n), M(n, n);
-  // Pass 1: Rankine part 1/r + 1/r1 of every entry (rows in parallel).
+  const std::size_t nl = lid_points_.size();
+  Eigen::MatrixXcd SL, ML;
+  if (nl > 0) {
+    // Null-field equations at points of the interior free surface (inside the body, outside the
+    // fluid), where Green's identity gives 0 instead of 2 pi phi (Ohmatsu 1975; the CHIEF method
+    // of Schenck 1968): 0 - sum_j C_lj phi_j = - sum_j S_lj V_j.
+    SL.resize(nl, n);
+    ML.resize(nl, n);
+#pragma omp parallel for schedule(dynamic, 4)
+    for (long ll = 0; ll < long(nl); ++ll)
+      for (std::size_t j = 0; j < n; ++j) {
+        Complex g, dg;
+        influenceAt(panels_, lid_points_[std::size_t(ll)], false, j, kernel, 1.0, true, depth, g, dg);
+        SL(ll, j) = g;
+        ML(ll, j) = -dg;
+      }
+  }
+  if (fast_) {
+    // Hierarchical matrices and GMRES (fast_solver.h): entries one by one, the lid's null-field
+    // rows dense (N_L x N) as the rank update alpha L^H L of the operator.
+    const double a = nl > 0 ? 2.0 * kPi * double(n) / std::max(ML.squaredNorm(), 1e-300) : 0.0;
+    const Eigen::MatrixXcd LH = ML.adjoint(), c = nl > 0 ? Eigen::MatrixXcd(-(SL * vn)) : Eigen::MatrixXcd();
+    detail::FastSolveReport report;
+    Eigen::MatrixXcd phi = detail::fastSolve(panels_.centroid, panels_.size, fastEntries(panels_, kernel, 1.0, true, depth),
+                                             vn, LH, ML, c, a, fastSettings(options_), &report);
+    if (assembly_seconds) *assembly_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (iterations) *iterations = *std::max_element(report.iterations.begin(), report.iterations.end());
+    if (compression) *compression = report.compression;
+    return phi;
+  }
+  // Pass 1: Rankine part 1/r + 1/r1 of every entry, frequency-independent: from the cache, or
+  // (reference_path) recomputed (rows in parallel).
+  Eigen::MatrixXcd S, M;
+  if (!options_.reference_path) {
+    const detail::RankineCache& rankine_part = rankineCache();
+    S = rankine_part.S.cast<Complex>();
+    M = rankine_part.M.cast<Complex>();
+  } else {
+    S.resize(Eigen::Index(n), Eigen::Index(n));
+    M.resize(Eigen::Index(n), Eigen::Index(n));
 #pragma omp parallel for schedule(dynamic, 8)
-  for (long ii = 0; ii < long(n); ++ii) {
-    const std::size_t i = std::size_t(ii);
-    for (std::size_t j = 0; j < n; ++j) {
-      Complex g, dg;
-      influence(panels_, i, j, kernel, 1.0, false, depth, g, dg);
-      S(i, j) = g;
-      M(i, j) = -dg;
+    for (long ii = 0; ii < long(n); ++ii) {
+      const std::size_t i = std::size_t(ii);
+      for (std::size_t j = 0; j < n; ++j) {
+        Complex g, dg;
+        influence(panels_, i, j, kernel, 1.0, false, depth, g, dg);
+        S(ii, Eigen::Index(j)) = g;
+        M(ii, Eigen::Index(j)) = -dg;
+      }
+      M(ii, ii) += 2.0 * kPi;
     }
-    M(i, i) += 2.0 * kPi;
   }
   // Pass 2: wave part. Between centroids it is symmetric in field and source point, Gw depending
   // on R and z + zeta only, so one evaluation serves (i, j) and (j, i) when both use the centroid
@@ -666,23 +784,6 @@ Eigen::MatrixXcd BemSolver::solvePotentials(double omega, const Eigen::MatrixXcd
       }
     }
   }
-  const std::size_t nl = lid_points_.size();
-  Eigen::MatrixXcd SL, ML;
-  if (nl > 0) {
-    // Null-field equations at points of the interior free surface (inside the body, outside the
-    // fluid), where Green's identity gives 0 instead of 2 pi phi (Ohmatsu 1975; the CHIEF method
-    // of Schenck 1968): 0 - sum_j C_lj phi_j = - sum_j S_lj V_j.
-    SL.resize(nl, n);
-    ML.resize(nl, n);
-#pragma omp parallel for schedule(dynamic, 4)
-    for (long ll = 0; ll < long(nl); ++ll)
-      for (std::size_t j = 0; j < n; ++j) {
-        Complex g, dg;
-        influenceAt(panels_, lid_points_[std::size_t(ll)], false, j, kernel, 1.0, true, depth, g, dg);
-        SL(ll, j) = g;
-        ML(ll, j) = -dg;
-      }
-  }
   const auto t1 = std::chrono::steady_clock::now();
   Eigen::MatrixXcd phi;
   if (nl == 0) {
@@ -696,8 +797,12 @@ Eigen::MatrixXcd BemSolver::solvePotentials(double omega, const Eigen::MatrixXcd
     const Eigen::MatrixXcd c = -(SL * vn);
     const double a = 2.0 * kPi * double(n) / std::max(ML.squaredNorm(), 1e-300);
     const Eigen::MatrixXcd LH = ML.adjoint();
-    M.noalias() += a * (LH * ML);
-    phi = solveRefined(M, -(S * vn) + a * (LH * c));
+    if (options_.reference_path) {
+      M.noalias() += a * (LH * ML);
+      phi = solveRefined(M, -(S * vn) + a * (LH * c));
+    } else {
+      phi = solveRefinedLowRank(M, LH, ML, a, -(S * vn) + a * (LH * c));
+    }
   }
   const auto t2 = std::chrono::steady_clock::now();
   if (assembly_seconds) *assembly_seconds = std::chrono::duration<double>(t1 - t0).count();
@@ -746,8 +851,14 @@ Eigen::MatrixXd BemSolver::solveLimitPotentials(double image_sign, const Eigen::
   if (std::isfinite(depth) && image_sign > 0.0)
     throw Error("bem: A(0) is not defined in finite depth (the heave added mass grows without bound as w -> 0)");
   if (symmetry_.planes != 0) return solveBySymmetry(0.0, image_sign, false, vn.cast<Complex>()).real();
-  Eigen::MatrixXd S(n, n), M(n, n);
   const WaveKernel none{};
+  if (fast_) {
+    const Eigen::MatrixXcd no_lid;
+    return detail::fastSolve(panels_.centroid, panels_.size, fastEntries(panels_, none, image_sign, false, depth),
+                             vn.cast<Complex>(), no_lid, no_lid, no_lid, 0.0, fastSettings(options_), nullptr)
+        .real();
+  }
+  Eigen::MatrixXd S(n, n), M(n, n);
 #pragma omp parallel for schedule(dynamic, 8)
   for (long ii = 0; ii < long(n); ++ii) {
     const std::size_t i = std::size_t(ii);
@@ -774,6 +885,53 @@ inline double character(unsigned c, unsigned g) {
   return ((common & 1u) ^ ((common >> 1) & 1u)) ? -1.0 : 1.0;
 }
 
+const detail::RankineCache& BemSolver::rankineCache() const {
+  detail::RankineCache& cache = *rankine_cache_;
+  std::call_once(cache.built, [&] {
+    const double depth = options_.depth;
+    const WaveKernel none{};
+    if (symmetry_.planes == 0) {
+      const std::size_t n = panels_.count();
+      cache.S.resize(Eigen::Index(n), Eigen::Index(n));
+      cache.M.resize(Eigen::Index(n), Eigen::Index(n));
+#pragma omp parallel for schedule(dynamic, 8)
+      for (long ii = 0; ii < long(n); ++ii) {
+        const std::size_t i = std::size_t(ii);
+        for (std::size_t j = 0; j < n; ++j) {
+          Complex g, dg;
+          influence(panels_, i, j, none, 1.0, false, depth, g, dg);
+          cache.S(ii, Eigen::Index(j)) = g.real();
+          cache.M(ii, Eigen::Index(j)) = -dg.real();
+        }
+        cache.M(ii, ii) += 2.0 * kPi;
+      }
+      return;
+    }
+    const PanelSymmetry& sym = symmetry_;
+    const std::size_t nr = sym.reduced.size();
+    std::vector<unsigned> group;
+    for (unsigned g = 0; g < 4; ++g)
+      if ((g & ~sym.planes) == 0u) group.push_back(g);
+    cache.Sg.assign(group.size(), Eigen::MatrixXd(nr, nr));
+    cache.Mg.assign(group.size(), Eigen::MatrixXd(nr, nr));
+#pragma omp parallel for schedule(dynamic, 8)
+    for (long rr = 0; rr < long(nr); ++rr) {
+      const std::size_t r = std::size_t(rr);
+      const Vec3& x = panels_.centroid[sym.reduced[r]];
+      for (std::size_t k = 0; k < group.size(); ++k) {
+        const Vec3 gx = reflected(x, group[k]);
+        for (std::size_t s = 0; s < nr; ++s) {
+          Complex g, dg;
+          influenceAt(panels_, gx, group[k] == 0u && s == r, sym.reduced[s], none, 1.0, false, depth, g, dg);
+          cache.Sg[k](rr, Eigen::Index(s)) = g.real();
+          cache.Mg[k](rr, Eigen::Index(s)) = -dg.real();
+        }
+      }
+    }
+  });
+  return cache;
+}
+
 // With G(g x, xi) = G(x, g xi) for every reflection g about a vertical plane (the free-surface
 // Green function depends on the horizontal distance only), the influence of the image panel g(s)
 // at x equals that of panel s at g(x) (normals mirrored with the panel). For a potential of
@@ -797,7 +955,10 @@ Eigen::MatrixXcd BemSolver::solveBySymmetry(double K, double image_sign, bool wa
   std::optional<FiniteDepthGreenFunction> finite;
   if (wave && std::isfinite(depth)) finite.emplace(K, depth);
   const WaveKernel kernel{K, finite ? &*finite : nullptr};
-  // Influence blocks per reflection: Sg[g](r, s) = int_{S_s} G(g x_r, xi) dS, likewise Mg.
+  // Influence blocks per reflection: Sg[g](r, s) = int_{S_s} G(g x_r, xi) dS, likewise Mg. With
+  // the wave part, the Rankine part comes from the cache (the same sums in the same order as
+  // influenceAt's) and only the wave part is evaluated here.
+  const detail::RankineCache* rankine_part = wave && !options_.reference_path ? &rankineCache() : nullptr;
   std::vector<Eigen::MatrixXcd> Sg(group.size(), Eigen::MatrixXcd(nr, nr)), Mg(group.size(), Eigen::MatrixXcd(nr, nr));
 #pragma omp parallel for schedule(dynamic, 8)
   for (long rr = 0; rr < long(nr); ++rr) {
@@ -808,6 +969,12 @@ Eigen::MatrixXcd BemSolver::solveBySymmetry(double K, double image_sign, bool wa
       for (std::size_t s = 0; s < nr; ++s) {
         Complex g, dg;
         const std::size_t ps = sym.reduced[s];
+        if (rankine_part) {
+          waveInfluence(panels_, gx, ps, kernel, g, dg);
+          Sg[k](r, s) = rankine_part->Sg[k](r, s) + g;
+          Mg[k](r, s) = rankine_part->Mg[k](r, s) - dg;
+          continue;
+        }
         influenceAt(panels_, gx, group[k] == 0u && s == r, ps, kernel, image_sign, wave, depth, g, dg);
         Sg[k](r, s) = g;
         Mg[k](r, s) = -dg;
@@ -853,14 +1020,21 @@ Eigen::MatrixXcd BemSolver::solveBySymmetry(double K, double image_sign, bool wa
     }
     if (v.squaredNorm() == 0.0) continue;  // e.g. heave has no antisymmetric part
     Eigen::MatrixXcd rhs = -(S * v);
+    Eigen::MatrixXcd phic;
     if (nl > 0) {
       const Eigen::MatrixXcd SL = classBlock(c, SLg), ML = classBlock(c, MLg);
       const double a = 2.0 * kPi * double(panels_.count()) / std::max(lid_norm, 1e-300);
       const Eigen::MatrixXcd LH = MLg[0].adjoint();  // group[0] is the identity
-      M.noalias() += a * (LH * ML);
       rhs += a * (LH * (-(SL * v)));
+      if (options_.reference_path) {
+        M.noalias() += a * (LH * ML);
+        phic = solveRefined(M, rhs);
+      } else {
+        phic = solveRefinedLowRank(M, LH, ML, a, rhs);
+      }
+    } else {
+      phic = solveRefined(M, rhs);
     }
-    const Eigen::MatrixXcd phic = solveRefined(M, rhs);
     for (std::size_t r = 0; r < nr; ++r)
       for (unsigned g : group) phi.row(Eigen::Index(sym.images[r][g])) += character(c, g) * phic.row(Eigen::Index(r));
   }
@@ -911,6 +1085,10 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
                                 : "none found (the full problem)")
               << "\n";
   }
+  if (o.progress)
+    std::cerr << "bhydro bem: linear solver: "
+              << (solver.usesFastSolver() ? "fast (hierarchical matrices by ACA, GMRES)" : "dense LU") << ", "
+              << solver.panels().count() << " panels\n";
   // Near-field drift (docs/theory-bem.md, sec. 8): gradient stencils and waterline, once.
   std::unique_ptr<NearFieldDrift> near_field;
   if (o.drift && nh > 0) near_field = std::make_unique<NearFieldDrift>(solver);
@@ -944,10 +1122,30 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
     db.has_added_mass_inf = true;
     progress.step("A(inf)");
   }
-  for (std::size_t w = 0; w < nw; ++w) {
+  // Every frequency writes only its own slots, so they may be solved concurrently
+  // (frequency_parallel.h): the Rankine part of the influence matrices and the Green function's
+  // tables are built first, shared by all.
+  db.added_mass.assign(nw, Mat6::Zero());
+  db.damping.assign(nw, Mat6::Zero());
+  if (o.drift && nh > 0) {
+    db.drift_far_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
+    db.drift_near_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
+  }
+  if (velocities) {
+    velocities->diffraction.resize(nw);
+    velocities->radiation.resize(nw);
+    velocities->diffraction_potential.resize(nw);
+    velocities->radiation_potential.resize(nw);
+  }
+  if (!finite_depth) (void)waveTerms(1.0, 1.0);
+  if (!o.reference_path) solver.prepareAssembly();
+  std::mutex progress_mutex;
+  // The reference path solves one frequency after the other, as before frequencies ran in parallel.
+  const std::size_t threads = o.reference_path ? 1 : detail::concurrentFrequencies(nw, solver.panels().count());
+  detail::forEachFrequency(nw, threads, [&](std::size_t w) {
     const FrequencyResult r = solver.solveFrequency(o.omega[w], o.heading);
-    db.added_mass.push_back(r.added_mass);
-    db.damping.push_back(r.damping);
+    db.added_mass[w] = r.added_mass;
+    db.damping[w] = r.damping;
     for (std::size_t h = 0; h < nh; ++h) {
       db.froude_krylov[h][w] = r.froude_krylov[h];
       db.diffraction[h][w] = r.diffraction[h];
@@ -970,7 +1168,6 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       // Far-field drift (Maruo's formula with the Kochin function of the depth, docs/theory-bem.md,
       // sec. 6): the horizontal forces only (the other components are left at zero).
       {
-        if (db.drift_far_field.empty()) db.drift_far_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
         const std::vector<Eigen::Vector2d> f = solver.farFieldDrift(r, xi);
         for (std::size_t h = 0; h < nh; ++h) {
           db.drift_far_field[h][w][0] = f[h].x();
@@ -979,23 +1176,24 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       }
       // Near-field drift, all six components, same motions (rotation term with the first-order
       // force M x'' - external forces from the options), in any depth.
-      if (db.drift_near_field.empty()) db.drift_near_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
       const PanelVelocities vel = panelVelocities(solver, near_field->gradient(), r);
       for (std::size_t h = 0; h < nh; ++h) db.drift_near_field[h][w] = near_field->drift(r, vel, h, xi[h]).total();
     }
     if (velocities) {
       PanelVelocities v = panelVelocities(solver, *gradient, r);
-      velocities->diffraction.push_back(std::move(v.diffraction));
-      velocities->radiation.push_back(std::move(v.radiation));
+      velocities->diffraction[w] = std::move(v.diffraction);
+      velocities->radiation[w] = std::move(v.radiation);
       std::vector<Eigen::VectorXcd> phi_d;
       for (std::size_t h = 0; h < nh; ++h) phi_d.push_back(r.diffraction_potential.col(Eigen::Index(h)));
-      velocities->diffraction_potential.push_back(std::move(phi_d));
-      velocities->radiation_potential.push_back(r.radiation_potential);
+      velocities->diffraction_potential[w] = std::move(phi_d);
+      velocities->radiation_potential[w] = r.radiation_potential;
     }
     std::ostringstream what;
     what << "w = " << o.omega[w] << " rad/s";
+    if (r.iterations > 0) what << ", GMRES " << r.iterations << " iterations";
+    const std::lock_guard<std::mutex> lock(progress_mutex);
     progress.step(what.str());
-  }
+  });
   db.validate();
   return db;
 }
