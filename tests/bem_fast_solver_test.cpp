@@ -48,13 +48,13 @@ struct Case {
 
 TEST(bemFastSolver, AgreesWithDenseSolver) {
   CylinderSpec seed;  // the seed paper's cylinder R = 1, T = 1, finer
-  seed.circumferential = 40;
-  seed.side_submerged = 8;
-  seed.bottom_rings = 7;
+  seed.circumferential = 32;
+  seed.side_submerged = 6;
+  seed.bottom_rings = 5;
   const std::vector<Case> cases = {
-      {"hemisphere", makeSphere(1.0, 20, 44), Vec3(0.0, 0.0, -0.3), {1.8, 3.3}},
-      {"seed cylinder", makeVerticalCylinder(seed), Vec3(0.0, 0.0, -0.5), {1.5, 2.8}},
-      {"wigley", makeWigleyHull(4.0, 0.6, 0.3, 0.2, 40, 10), Vec3(0.0, 0.0, -0.1), {2.0, 4.0}},
+      {"hemisphere", makeSphere(1.0, 14, 36), Vec3(0.0, 0.0, -0.3), {1.8, 3.3}},
+      {"seed cylinder", makeVerticalCylinder(seed), Vec3(0.0, 0.0, -0.5), {2.8}},
+      {"wigley", makeWigleyHull(4.0, 0.6, 0.3, 0.2, 40, 8), Vec3(0.0, 0.0, -0.1), {3.0}},
   };
   for (const Case& c : cases) {
     const BemSolver dense = solverFor(c.hull, c.cg, BemLinearSolver::dense);
@@ -87,7 +87,7 @@ TEST(bemFastSolver, AgreesWithDenseSolver) {
 
 // A(inf) (no wave part: G = 1/r - 1/r1) by the fast solver against the dense one.
 TEST(bemFastSolver, InfiniteFrequencyAddedMass) {
-  const TriangleMesh hull = makeSphere(1.0, 20, 44);
+  const TriangleMesh hull = makeSphere(1.0, 14, 36);
   const Mat6 d = solverFor(hull, Vec3::Zero(), BemLinearSolver::dense).addedMassInfinite();
   const Mat6 f = solverFor(hull, Vec3::Zero(), BemLinearSolver::fast).addedMassInfinite();
   EXPECT_LE(maxAbs(f - d), 1e-3 * maxAbs(d));

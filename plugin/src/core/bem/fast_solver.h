@@ -23,7 +23,7 @@ struct FastSolverSettings {
   int restart = 50;               // Krylov vectors kept before a restart
   int max_iterations = 1000;      // per right-hand side
   std::size_t leaf_size = 40;     // panels at most in a cluster that is not split
-  double eta = 1.5;               // admissible: max(diam t, diam s) <= eta dist(t, s)
+  double eta = 3.0;               // admissible: max(diam t, diam s) <= eta dist(t, s)
 };
 
 struct FastSolveReport {
