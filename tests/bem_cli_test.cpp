@@ -82,6 +82,7 @@ TEST(bemCli, RejectsBadInput) {
   expectFailure("bem " + good + " --cg 0,0,0 --omega 1:2:2 --depth deep --out " + dir + "/a.json", "--depth");
   expectFailure("bem " + good + " --cg 0,0,0 --omega 1:2:2 --depth 0.5 --out " + dir + "/a.json", "below the sea bed");
   expectFailure("bem " + good + " --cg 0,0,0 --omega 1:2:2 --lid maybe --out " + dir + "/a.json", "--lid");
+  expectFailure("bem " + good + " --cg 0,0,0 --omega 1:2:2 --solver sparse --out " + dir + "/a.json", "--solver");
 }
 
 TEST(bemCli, WarnsWhenTheCgIsOutsideTheHull) {

@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <iostream>
+#include <string>
 
 #include "bhydro/bem_solver.h"
 #include "bhydro/error.h"
@@ -72,7 +73,9 @@ TEST(bemFastSolver, AgreesWithDenseSolver) {
       EXPECT_GT(f.iterations, 0) << c.name;
       EXPECT_LT(f.iterations, 200) << c.name;
       EXPECT_GT(f.compression, 0.0);
-      EXPECT_LT(f.compression, 1.0) << c.name;
+      // Compact small meshes have no admissible block (468 panels: all dense); the long hull has.
+      EXPECT_LE(f.compression, 1.0) << c.name;
+      if (std::string(c.name) == "wigley") EXPECT_LT(f.compression, 0.6);
       EXPECT_LE(maxAbs(f.added_mass - d.added_mass), 1e-3 * maxAbs(d.added_mass)) << c.name << ", w = " << w;
       EXPECT_LE(maxAbs(f.damping - d.damping), 1e-3 * maxAbs(d.damping)) << c.name << ", w = " << w;
       for (std::size_t h = 0; h < 2; ++h) {
