@@ -46,6 +46,9 @@ struct HydroDatabase {
   std::vector<std::vector<CVec6>> rao;            // optional: m/m, rad/m
   std::vector<std::vector<Vec6>> drift_near_field;  // optional, mean force per A^2 (N/m^2)
   std::vector<std::vector<Vec6>> drift_far_field;   // optional
+  // optional: the control surface's F_x, F_y, M_z (components 0, 1, 5; the others 0), N/m^2 per A^2
+  // and N m/m^2 (bem_middle_field_drift.h)
+  std::vector<std::vector<Vec6>> drift_middle_field;
 
   // Hydrostatics at equilibrium, about reference_point (optional: zero when absent).
   Mat6 hydrostatic_stiffness = Mat6::Zero();
@@ -115,6 +118,7 @@ struct MultiBodyDatabase {
   std::vector<std::vector<Eigen::VectorXcd>> rao;            // optional
   std::vector<std::vector<Eigen::VectorXd>> drift_near_field;  // optional, N/m^2 per A^2
   std::vector<std::vector<Eigen::VectorXd>> drift_far_field;   // optional
+  std::vector<std::vector<Eigen::VectorXd>> drift_middle_field;  // optional (F_x, F_y, M_z of each body)
 
   std::vector<std::string> warnings;  // what the reader dropped or assumed (e.g. NaN frequencies)
 
@@ -136,5 +140,18 @@ struct MultiBodyDatabase {
 // "the file's only body" and throws bhydro::Error naming the file and its B bodies when B > 1
 // (never silently the first or the last).
 HydroDatabase selectBody(const MultiBodyDatabase& db, int body_one_based = 0);
+
+// The bodies `bodies` (0-based indices into db.bodies, distinct) of a multi-body database, in
+// that order, with their interaction blocks: a system of fewer bodies. Throws bhydro::Error
+// naming the file for an index out of range or given twice.
+MultiBodyDatabase selectBodies(const MultiBodyDatabase& db, const std::vector<std::size_t>& bodies);
+
+// Moves every body's reference point to new_points[b] (same coordinates as reference_point):
+// the rigid-body transform of the 6 x 6 blocks, A'_ab = T_a^T A_ab T_b with
+// T = [I, -[r]x; 0, I], r = old - new (the one-body moveReferencePoint on each pair), the
+// moments of the force vectors, and the RAOs' translations; the interaction blocks keep
+// A_ab = A_ba^T, and each body's mass matrix; the hydrostatic stiffness is left as it is (as the
+// one-body moveReferencePoint does).
+void moveReferencePoints(MultiBodyDatabase& db, const std::vector<Vec3>& new_points);
 
 }  // namespace bhydro

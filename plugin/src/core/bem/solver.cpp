@@ -27,6 +27,7 @@
 
 #include "bhydro/bem_green_function.h"
 #include "bhydro/bem_green_function_finite_depth.h"
+#include "bhydro/bem_middle_field_drift.h"
 #include "bhydro/bem_near_field_drift.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
@@ -37,6 +38,7 @@
 #include "fast_solver.h"
 #include "frequency_parallel.h"
 #include "rankine_cache.h"
+#include "triangle_rules.h"
 
 namespace bhydro::bem {
 namespace {
@@ -45,21 +47,9 @@ constexpr double kNearRankine = 4.0;   // exact Rankine integrals within this ma
 constexpr double kMidRankine = 10.0;   // 3-point rule within this many, centroid beyond
 constexpr double kNearWave = 4.0;      // 6-point rule for the wave part within this many
 
-// Dunavant (1985) degree-4 rule, 6 points: barycentric (a, b, b) and permutations.
-struct TriPoint {
-  double l0, l1, l2, w;
-};
-constexpr TriPoint kDunavant6[6] = {
-    {0.108103018168070, 0.445948490915965, 0.445948490915965, 0.223381589678011},
-    {0.445948490915965, 0.108103018168070, 0.445948490915965, 0.223381589678011},
-    {0.445948490915965, 0.445948490915965, 0.108103018168070, 0.223381589678011},
-    {0.816847572980459, 0.091576213509771, 0.091576213509771, 0.109951743655322},
-    {0.091576213509771, 0.816847572980459, 0.091576213509771, 0.109951743655322},
-    {0.091576213509771, 0.091576213509771, 0.816847572980459, 0.109951743655322}};
-// Degree-2 rule, 3 interior points (Strang & Fix 1973).
-constexpr TriPoint kTri3[3] = {{2.0 / 3, 1.0 / 6, 1.0 / 6, 1.0 / 3},
-                               {1.0 / 6, 2.0 / 3, 1.0 / 6, 1.0 / 3},
-                               {1.0 / 6, 1.0 / 6, 2.0 / 3, 1.0 / 3}};
+using detail::kDunavant6;
+using detail::kTri3;
+using detail::TriPoint;
 
 inline Vec3 reflect(const Vec3& p) { return Vec3(p.x(), p.y(), -p.z()); }
 // Mirror image in the sea bed z = -h.
@@ -392,6 +382,11 @@ void validateBemOptions(const BemOptions& o) {
   if (!(o.depth == kInfiniteDepth) && !(o.depth > 0.0 && std::isfinite(o.depth))) {
     std::ostringstream os;
     os << "bem: water depth " << o.depth << " m must be positive and finite, or infinite (inf)";
+    throw Error(os.str());
+  }
+  if (o.middle_field && std::isfinite(o.depth)) {
+    std::ostringstream os;
+    os << "bem: the middle-field drift needs infinite depth, got depth " << o.depth << " m";
     throw Error(os.str());
   }
   if (o.omega.empty()) throw Error("bem: the frequency list is empty");
@@ -1092,6 +1087,9 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
   // Near-field drift (docs/theory-bem.md, sec. 8): gradient stencils and waterline, once.
   std::unique_ptr<NearFieldDrift> near_field;
   if (o.drift && nh > 0) near_field = std::make_unique<NearFieldDrift>(solver);
+  // Middle-field drift (docs/theory-bem.md, sec. 8.3): the control surface's points, once.
+  std::unique_ptr<MiddleFieldDrift> middle_field;
+  if (o.drift && o.middle_field && nh > 0) middle_field = std::make_unique<MiddleFieldDrift>(solver);
   std::unique_ptr<PanelGradient> gradient;
   if (velocities) {
     gradient = std::make_unique<PanelGradient>(solver.panels());
@@ -1130,6 +1128,7 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
   if (o.drift && nh > 0) {
     db.drift_far_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
     db.drift_near_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
+    if (middle_field) db.drift_middle_field.assign(nh, std::vector<Vec6>(nw, Vec6::Zero()));
   }
   if (velocities) {
     velocities->diffraction.resize(nw);
@@ -1166,18 +1165,28 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       if (rao)
         for (std::size_t h = 0; h < nh; ++h) xi[h] = db.rao[h][w];
       // Far-field drift (Maruo's formula with the Kochin function of the depth, docs/theory-bem.md,
-      // sec. 6): the horizontal forces only (the other components are left at zero).
+      // sec. 6) and Newman's yaw moment (sec. 6.1): F_x, F_y and M_z (the others are left at zero).
       {
         const std::vector<Eigen::Vector2d> f = solver.farFieldDrift(r, xi);
+        const std::vector<double> yaw = farFieldYawDrift(solver, r, xi);
         for (std::size_t h = 0; h < nh; ++h) {
           db.drift_far_field[h][w][0] = f[h].x();
           db.drift_far_field[h][w][1] = f[h].y();
+          db.drift_far_field[h][w][5] = yaw[h];
         }
       }
       // Near-field drift, all six components, same motions (rotation term with the first-order
       // force M x'' - external forces from the options), in any depth.
       const PanelVelocities vel = panelVelocities(solver, near_field->gradient(), r);
       for (std::size_t h = 0; h < nh; ++h) db.drift_near_field[h][w] = near_field->drift(r, vel, h, xi[h]).total();
+      if (middle_field) {
+        const std::vector<Vec3> m = middle_field->drift(r, xi);
+        for (std::size_t h = 0; h < nh; ++h) {
+          db.drift_middle_field[h][w][0] = m[h].x();
+          db.drift_middle_field[h][w][1] = m[h].y();
+          db.drift_middle_field[h][w][5] = m[h].z();
+        }
+      }
     }
     if (velocities) {
       PanelVelocities v = panelVelocities(solver, *gradient, r);

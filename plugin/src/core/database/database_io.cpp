@@ -9,6 +9,7 @@
 
 #include "bhydro/error.h"
 #include "h5_util.h"
+#include "isolated_read.h"
 #include "text_util.h"
 
 namespace bhydro {
@@ -34,9 +35,15 @@ void saveDatabase(const HydroDatabase& db, const std::string& path) {
 
 namespace {
 
+// In a child process first, as the readers (isolated_read.h): HDF5 leaks on some malformed files
+// already in H5Lexists.
 bool isBemio(const std::string& path) {
-  h5::File f(path, h5::File::Mode::kRead);
-  return f.exists("/simulation_parameters");
+  bool bemio = false;
+  tryInChildProcess(path, "HDF5", [&] {
+    h5::File f(path, h5::File::Mode::kRead);
+    bemio = f.exists("/simulation_parameters");
+  });
+  return bemio;
 }
 
 // What a scene says where a file cannot: WAMIT takes them in its reader (they dimensionalise its
@@ -53,7 +60,7 @@ void applyOverrides(MultiBodyDatabase& db, const DatabaseOverrides& ov) {
     for (auto* t : {&db.excitation, &db.froude_krylov, &db.diffraction})
       for (auto& row : *t)
         for (auto& v : row) v *= s;
-    for (auto* t : {&db.drift_near_field, &db.drift_far_field})
+    for (auto* t : {&db.drift_near_field, &db.drift_far_field, &db.drift_middle_field})
       for (auto& row : *t)
         for (auto& v : row) v *= s;
     for (auto& b : db.bodies) b.hydrostatic_stiffness *= s;
