@@ -16,6 +16,7 @@
 #include "bhydro_render/scene_renderer.h"
 #include "bhydro_render/splash_particles.h"
 #include "bhydro_render/wave_foam.h"
+#include "bhydro_render_capture/frame_capture.h"
 #include "test_support.h"
 
 namespace bhydro::render {
@@ -149,9 +150,10 @@ TEST(RenderLook, SteepSeaCrestsDifferFromTroughsAndCarryFoam) {
   RenderSettings s;
   s.width = kW;
   s.height = kH;
-  SceneRenderer renderer(sim, s);
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
   const Camera cam = seaCamera();
-  const Image im = renderer.render(cam);
+  const Image im = renderer.render(captureFrame(sim, look), cam);
   // Crest lines at x = n lambda, trough lines half a wavelength on (t = 0, phase 0).
   double crest_sum = 0.0, trough_sum = 0.0;
   int crest_n = 0, trough_n = 0, foam_near_crests = 0;
@@ -193,8 +195,9 @@ TEST(RenderLook, CalmWaterHasNoFoam) {
   RenderSettings s;
   s.width = kW;
   s.height = kH;
-  SceneRenderer renderer(sim, s);
-  const Image im = renderer.render(seaCamera());
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
+  const Image im = renderer.render(captureFrame(sim, look), seaCamera());
   int foam = 0;
   for (int y = kH / 3; y < kH; ++y)  // below the horizon
     for (int x = 0; x < kW; ++x) foam += foamLike(im.at(x, y));
@@ -217,9 +220,10 @@ TEST(RenderLook, ShadowsDarkenTheDeckUnderTheWheelhouse) {
     s.shadows = shadows;
     s.sun_elevation_deg = 30.0;
     s.sun_azimuth_deg = 0.0;
-    SceneRenderer renderer(sim, s);
+    const auto look = captureLook(sim);
+  SceneRenderer renderer(look, s);
     const Camera cam = lookAt(Vec3(-9.0, -6.0, 6.0), Vec3(-1.5, 0.0, 1.0));
-    return std::make_pair(renderer.render(cam), cam);
+    return std::make_pair(renderer.render(captureFrame(sim, look), cam), cam);
   };
   const auto [lit, cam] = render(false);
   const auto [shaded, cam2] = render(true);
