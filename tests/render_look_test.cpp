@@ -59,6 +59,39 @@ TEST(WaveFoam, JacobianIsOneInCalmWaterAndRotatesWithHeading) {
   EXPECT_EQ(foam.crestFoam(foam.settings().jacobian_full - 0.01), 1.0);
 }
 
+// A hull under way leaves a wake; the same hull surging to and fro with the waves' orbits
+// (zero mean velocity, 1 m/s amplitude, 4 s period) leaves none, and a lingering hull's
+// patches do not add up to white water.
+TEST(WaveFoam, OnlyAHullUnderWayLeavesAWake) {
+  const TriangleMesh hull = makeBox(4.0, 1.5, 0.5, 0.5);
+  auto wake_foam_behind = [&](bool under_way) {
+    FoamField foam;
+    double x = 0.0;
+    const double dt = 1.0 / 30.0;
+    for (int i = 0; i <= 600; ++i) {  // 20 s
+      const double t = i * dt;
+      const double vx = under_way ? 2.0 : std::cos(2.0 * kPi * t / 4.0);
+      x += vx * dt;
+      BodyMotion b;
+      b.hull = &hull;
+      b.state.pose.position = Vec3(x, 0.0, 0.0);
+      b.state.linear_velocity = Vec3(vx, 0.0, 0.0);
+      foam.update({b}, t);
+    }
+    // Points 6 to 20 m astern of the hull's last position, beyond the hull foam's reach.
+    double most = 0.0;
+    for (double d = 6.0; d <= 20.0; d += 0.5) {
+      const double px = x - 2.0 - d, py = 0.0, eta = 0.0;
+      float f = 0.0f;
+      foam.evaluate(&px, &py, &eta, nullptr, 1, 20.0, &f);
+      most = std::max(most, double(f));
+    }
+    return most;
+  };
+  EXPECT_GT(wake_foam_behind(true), 0.2);
+  EXPECT_LT(wake_foam_behind(false), 0.01);
+}
+
 // ---- Splashes --------------------------------------------------------------------------------
 
 // A 1 m cube (body axes: z from -0.5 to 0.5) whose bottom is at height `bottom` moving at `vz`.

@@ -62,7 +62,14 @@ void FoamField::update(const std::vector<BodyMotion>& bodies, double t) {
   if (wakes_.size() < bodies.size()) {
     wakes_.resize(bodies.size());
     last_drop_.resize(bodies.size(), -1e300);
+    mean_velocity_.resize(bodies.size(), Vec3::Zero());
   }
+  // The hulls' way through the water: their horizontal velocity averaged over a few wave
+  // periods, so that a body heaving and surging with the waves' orbits (which makes no wake)
+  // drops no wake patches, and one under way does.
+  const double dt = last_update_ > -1e300 && t > last_update_ ? t - last_update_ : 0.0;
+  const double blend = dt > 0.0 ? 1.0 - std::exp(-dt / settings_.wake_averaging_s) : 1.0;
+  last_update_ = t;
   for (std::size_t b = 0; b < bodies.size(); ++b) {
     if (!bodies[b].hull || bodies[b].hull->vertices.empty()) continue;
     Box box;
@@ -80,7 +87,9 @@ void FoamField::update(const std::vector<BodyMotion>& bodies, double t) {
     }
     auto& wake = wakes_[b];
     while (!wake.empty() && t - wake.front().time > 3.0 * settings_.wake_life_s) wake.pop_front();
-    const Vec3& v = bodies[b].state.linear_velocity;
+    const Vec3 now(bodies[b].state.linear_velocity.x(), bodies[b].state.linear_velocity.y(), 0.0);
+    mean_velocity_[b] += blend * (now - mean_velocity_[b]);
+    const Vec3& v = mean_velocity_[b];
     const double speed = std::hypot(v.x(), v.y());
     const bool cuts = zmin < settings_.hull_band && zmax > -settings_.hull_band;
     if (cuts && speed > settings_.wake_min_speed && t - last_drop_[b] >= settings_.wake_interval_s) {
@@ -137,7 +146,9 @@ void FoamField::evaluate(const double* x, const double* y, const double* eta, co
         if (r2 > 9.0) continue;
         const double strength = std::min(1.0, w.speed / 2.0) * std::exp(-age / settings_.wake_life_s) *
                                 std::sqrt(w.half_width / spread);
-        foam += 0.6 * strength * std::exp(-r2);
+        // The strongest patch, not the sum: a hull that lingers (moored, drifting) drops many
+        // patches on one spot, and their sum would whiten the whole sea round it.
+        foam = std::max(foam, 0.6 * strength * std::exp(-r2));
       }
     }
     foam_out[i] = float(std::min(1.0, foam));

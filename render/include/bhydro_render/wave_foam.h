@@ -36,6 +36,7 @@ struct FoamSettings {
   double wake_min_speed = 0.3;     // m/s, slower hulls leave no wake
   double wake_interval_s = 0.2;    // s between wake patches
   double wake_life_s = 10.0;       // s, e-folding time of a wake patch's foam
+  double wake_averaging_s = 4.0;   // s, time constant of the mean velocity a wake is made with
 };
 
 class FoamField {
@@ -67,6 +68,8 @@ class FoamField {
   std::vector<Box> boxes_;
   std::vector<std::deque<WakePatch>> wakes_;
   std::vector<double> last_drop_;
+  std::vector<Vec3> mean_velocity_;  // m/s, world, horizontal: each hull's way through the water
+  double last_update_ = -1e301;
 };
 
 }  // namespace bhydro::render
