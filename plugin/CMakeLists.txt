@@ -24,7 +24,10 @@ set_target_properties(bhydro_core PROPERTIES EXPORT_NAME bhydro_core)
 # the baseline's (below), so that no Eigen type or allocation differs from the rest of the
 # library and its users.
 set(BHYDRO_KERNEL_FLAGS -fopenmp-simd -O3)
-if(BHYDRO_NATIVE)
+# Sanitizer builds keep every translation unit on the baseline ISA: with -march=native here,
+# clang's ASan build frees Eigen storage through another allocator path than the one that
+# allocated it (heap-buffer-overflow in Eigen's handmade_aligned_free, issue 15).
+if(BHYDRO_NATIVE AND NOT BHYDRO_SANITIZE)
   list(APPEND BHYDRO_KERNEL_FLAGS -march=native)
 endif()
 # Eigen alignment pinned as for dense_lu.cpp below: the headers it includes use Eigen types.
@@ -49,7 +52,7 @@ set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/core/waves/wave_kern
 # an interface without Eigen types): vectorised for the build machine, no -ffast-math.
 # GCC 12 false positives in its AVX-512 headers (clang has no such warning)
 set(BHYDRO_DENSE_LU_FLAGS -O3 $<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>)
-if(BHYDRO_NATIVE)
+if(BHYDRO_NATIVE AND NOT BHYDRO_SANITIZE)
   list(APPEND BHYDRO_DENSE_LU_FLAGS -march=native)
 endif()
 list(APPEND BHYDRO_DENSE_LU_FLAGS ${BHYDRO_NATIVE_SANITIZE_FLAGS})
