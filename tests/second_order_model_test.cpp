@@ -194,24 +194,24 @@ BandCheck slowDriftBands(bool use_qtf) {
   return out;
 }
 
-TEST(SecondOrderModelTest, NewmanSlowDriftSpectrumMatchesTheFrequencyDomainWithinTenPercent) {
-  const BandCheck c = slowDriftBands(false);
+// The record's mean within 2 % of 2 int S D dw and each band's force spectrum within 10 % of
+// S_F(mu) = 8 int S(w) S(w + mu) |T(w, w + mu)|^2 dw.
+void expectSlowDriftMatchesTheFrequencyDomain(bool full_qtf) {
+  const BandCheck c = slowDriftBands(full_qtf);
   EXPECT_NEAR(c.record_mean, c.predicted_mean, 0.02 * c.predicted_mean);
-  for (std::size_t b = 0; b < c.measured.size(); ++b)
+  for (std::size_t b = 0; b < c.measured.size(); ++b) {
     std::printf("band %zu: record %.4g, frequency domain %.4g (ratio %.3f)\n", b, c.measured[b], c.predicted[b],
                 c.measured[b] / c.predicted[b]);
-  for (std::size_t b = 0; b < c.measured.size(); ++b)
     EXPECT_NEAR(c.measured[b], c.predicted[b], 0.10 * c.predicted[b]) << "band " << b;
+  }
+}
+
+TEST(SecondOrderModelTest, NewmanSlowDriftSpectrumMatchesTheFrequencyDomainWithinTenPercent) {
+  expectSlowDriftMatchesTheFrequencyDomain(false);
 }
 
 TEST(SecondOrderModelTest, QtfSlowDriftSpectrumMatchesTheFrequencyDomainWithinTenPercent) {
-  const BandCheck c = slowDriftBands(true);
-  EXPECT_NEAR(c.record_mean, c.predicted_mean, 0.02 * c.predicted_mean);
-  for (std::size_t b = 0; b < c.measured.size(); ++b)
-    std::printf("band %zu: record %.4g, frequency domain %.4g (ratio %.3f)\n", b, c.measured[b], c.predicted[b],
-                c.measured[b] / c.predicted[b]);
-  for (std::size_t b = 0; b < c.measured.size(); ++b)
-    EXPECT_NEAR(c.measured[b], c.predicted[b], 0.10 * c.predicted[b]) << "band " << b;
+  expectSlowDriftMatchesTheFrequencyDomain(true);
 }
 
 }  // namespace

@@ -172,25 +172,22 @@ class HMatrixPair {
       Block& k = blocks_[std::size_t(b)];
       if (!k.dense) {
         // Rows and columns of one matrix (which = 0: S, 1: M) of the block.
+        auto entry = [&](int which, std::size_t i, std::size_t j) {
+          Complex s, m;
+          entries(perm[k.r0 + i], perm[k.c0 + j], s, m);
+          return which ? m : s;
+        };
         auto rowOf = [&](int which) {
           return [&, which](std::size_t i) {
             Eigen::VectorXcd r(static_cast<Eigen::Index>(k.nc));
-            for (std::size_t j = 0; j < k.nc; ++j) {
-              Complex s, m;
-              entries(perm[k.r0 + i], perm[k.c0 + j], s, m);
-              r(Eigen::Index(j)) = which ? m : s;
-            }
+            for (std::size_t j = 0; j < k.nc; ++j) r(Eigen::Index(j)) = entry(which, i, j);
             return r;
           };
         };
         auto colOf = [&](int which) {
           return [&, which](std::size_t j) {
             Eigen::VectorXcd c(static_cast<Eigen::Index>(k.nr));
-            for (std::size_t i = 0; i < k.nr; ++i) {
-              Complex s, m;
-              entries(perm[k.r0 + i], perm[k.c0 + j], s, m);
-              c(Eigen::Index(i)) = which ? m : s;
-            }
+            for (std::size_t i = 0; i < k.nr; ++i) c(Eigen::Index(i)) = entry(which, i, j);
             return c;
           };
         };

@@ -873,6 +873,15 @@ inline Vec3 reflected(const Vec3& p, unsigned g) {
   return Vec3((g & 2u) ? -p.x() : p.x(), (g & 1u) ? -p.y() : p.y(), p.z());
 }
 
+// The reflections g (as in reflected()) whose planes are all symmetries of `planes`: the group,
+// identity first.
+inline std::vector<unsigned> symmetryGroup(unsigned planes) {
+  std::vector<unsigned> group;
+  for (unsigned g = 0; g < 4; ++g)
+    if ((g & ~planes) == 0u) group.push_back(g);
+  return group;
+}
+
 // Character of the parity class c for the reflection g: the potential of class c takes the sign
 // chi_c(g) = (-1)^(number of planes in both c and g) at the image g(x) of x.
 inline double character(unsigned c, unsigned g) {
@@ -904,9 +913,7 @@ const detail::RankineCache& BemSolver::rankineCache() const {
     }
     const PanelSymmetry& sym = symmetry_;
     const std::size_t nr = sym.reduced.size();
-    std::vector<unsigned> group;
-    for (unsigned g = 0; g < 4; ++g)
-      if ((g & ~sym.planes) == 0u) group.push_back(g);
+    const std::vector<unsigned> group = symmetryGroup(sym.planes);
     cache.Sg.assign(group.size(), Eigen::MatrixXd(nr, nr));
     cache.Mg.assign(group.size(), Eigen::MatrixXd(nr, nr));
 #pragma omp parallel for schedule(dynamic, 8)
@@ -940,9 +947,7 @@ const detail::RankineCache& BemSolver::rankineCache() const {
 Eigen::MatrixXcd BemSolver::solveBySymmetry(double K, double image_sign, bool wave, const Eigen::MatrixXcd& vn) const {
   const PanelSymmetry& sym = symmetry_;
   const std::size_t nr = sym.reduced.size(), cols = std::size_t(vn.cols());
-  std::vector<unsigned> group;
-  for (unsigned g = 0; g < 4; ++g)
-    if ((g & ~sym.planes) == 0u) group.push_back(g);
+  const std::vector<unsigned> group = symmetryGroup(sym.planes);
   const double order = double(group.size());
   // The finite-depth Green function (invariant under horizontal reflections too: it depends on
   // R, z + zeta and z - zeta) with its per-frequency table.
