@@ -5,6 +5,7 @@
 
 #include <btBulletDynamicsCommon.h>
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -19,8 +20,14 @@ inline const char* kFloat = R"({"generator": "annulus", "inner_radius": 2, "oute
                          "circumferential": 16, "side_submerged": 2, "side_above": 1, "radial": 2})";
 inline const char* kSpar = R"({"generator": "cylinder", "radius": 1, "draft": 8, "freeboard": 2, "circumferential": 12,
                         "side_submerged": 6, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
-inline const double kFloatMass = 1025.0 * kPi * (16.0 - 4.0) * 1.5;  // floats at its design draft
-inline const double kSparMass = 1025.0 * kPi * 8.0;
+// Each mass is rho times the displacement of its *mesh* at the design draft, so that the bodies
+// float where the panel solve sees them: the generators' sections are polygons inscribed in the
+// circles, of area (n/2) sin(2 pi / n) R^2 (16 and 12 sides: 2.6 % and 4.5 % below pi R^2). With
+// the circles' pi R^2 instead the float settled 5 cm and the spar 25 cm deeper than the hulls of
+// the panel solve, and the time domain came out 1.5-2 % low (docs/wec-point-absorber.md).
+inline double polygonArea(int sides, double radius) { return 0.5 * sides * std::sin(2 * kPi / sides) * radius * radius; }
+inline const double kFloatMass = 1025.0 * (polygonArea(16, 4.0) - polygonArea(16, 2.0)) * 1.5;
+inline const double kSparMass = 1025.0 * polygonArea(12, 1.0) * 8.0;
 inline const double kPtoDamping = 1.5e5, kPtoStiffness = 2.0e4;  // N s/m, N/m
 
 // `float_keys`, `spar_keys`: more keys of each body's object, e.g. R"("database": "f.json", )".
