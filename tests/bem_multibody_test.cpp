@@ -123,5 +123,37 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
   }
 }
 
+// The reciprocity error of the collocation solution, |A_ab - A_ba^T| / |A_ab| for the two close
+// cylinders, against the panels around each (w = 0.9 and 1.5 rad/s; A(inf) from the limit solve):
+//   16 around: 1.19 %, 1.57 % (A(inf) 1.48 %)      24: 0.61 %, 0.77 % (0.81 %)
+//   32 around: 0.40 %, 0.50 % (0.55 %)             48: 0.21 %, 0.27 % (0.28 %)
+// i.e. of order h^1.55 (h the panel size; from 16 to 48 around the error falls 5.7 times for a
+// threefold h): a discretisation error that vanishes with the mesh, not a bias of the
+// formulation. 1e-3 would take about 90 around (about 5000 panels per cylinder pair), beyond a
+// unit test. Checked here at 16 and 32 around on the harder frequency: the rate above 1.3 and the
+// error at 32 below 0.6 %, never symmetrised (averaging A_ab and A_ba^T would hide exactly this).
+TEST(BemMultiBody, ReciprocityErrorFallsWithThePanelSize) {
+  BemOptions o;
+  o.omega = {1.5};
+  o.heading = {0.0};
+  o.lid = true;
+  o.drift = false;
+  auto asymmetry = [&](int around, double* at_inf) {
+    const MultiBodyBemResult r =
+        solveMultiBody({cylinderAt("a", Vec3(0, 0, 0), around), cylinderAt("b", Vec3(2.4, 1.8, 0), around)}, o);
+    *at_inf = relative(r.block(r.added_mass_inf, 0, 1), r.block(r.added_mass_inf, 1, 0).transpose());
+    return relative(r.block(r.added_mass[0], 0, 1), r.block(r.added_mass[0], 1, 0).transpose());
+  };
+  double inf16 = 0.0, inf32 = 0.0;
+  const double e16 = asymmetry(16, &inf16), e32 = asymmetry(32, &inf32);
+  const double order = std::log(e16 / e32) / std::log(2.0), order_inf = std::log(inf16 / inf32) / std::log(2.0);
+  std::cout << "|A_ab - A_ba^T| / |A_ab| at w = 1.5: " << e16 << " (16 around), " << e32 << " (32 around): order "
+            << order << "; A(inf): " << inf16 << ", " << inf32 << ": order " << order_inf << "\n";
+  EXPECT_GT(order, 1.3);
+  EXPECT_GT(order_inf, 1.3);
+  EXPECT_LT(e32, 0.006);
+  EXPECT_LT(inf32, 0.006);
+}
+
 }  // namespace
 }  // namespace bhydro::bem
