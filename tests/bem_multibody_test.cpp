@@ -127,10 +127,11 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
 // cylinders, against the panels around each (w = 0.9 and 1.5 rad/s; A(inf) from the limit solve):
 //   16 around: 1.19 %, 1.57 % (A(inf) 1.48 %)      24: 0.61 %, 0.77 % (0.81 %)
 //   32 around: 0.40 %, 0.50 % (0.55 %)             48: 0.21 %, 0.27 % (0.28 %)
-// i.e. of order h^1.55 (h the panel size; from 16 to 48 around the error falls 5.7 times for a
-// threefold h): a discretisation error that vanishes with the mesh, not a bias of the
-// formulation. 1e-3 would take about 90 around (about 5000 panels per cylinder pair), beyond a
-// unit test. Checked here at 16 and 32 around on the harder frequency: the rate above 1.3 and the
+//   64 around: 0.15 %, 0.19 % (0.17 %)
+// i.e. of order h^1.5 (h the panel size; from 16 to 64 around the error falls 8 times for a
+// fourfold h, h^1.4 from 32 to 64): a discretisation error that vanishes with the mesh, not a
+// bias of the formulation. 1e-3 would take about 100 around (some 4000 panels for the pair),
+// beyond a unit test. Checked here at 16 and 32 around on the harder frequency: the rate above 1.3 and the
 // error at 32 below 0.6 %, never symmetrised (averaging A_ab and A_ba^T would hide exactly this).
 TEST(BemMultiBody, ReciprocityErrorFallsWithThePanelSize) {
   BemOptions o;

@@ -2,8 +2,10 @@
 // against closed forms (tests/radiation_test_cases.h).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
+#include <iostream>
 
 #include "../plugin/src/core/radiation/special_functions.h"
 #include "bhydro/error.h"
@@ -197,6 +199,65 @@ TEST(RadiationKernel, OgilvieAddedMassInfAndRebuiltCoefficients) {
   }
   std::printf("rebuilt from K: max B error %.3f %% of peak B, max A error %.3f %% of the memory part\n",
               100 * worst_b, 100 * worst_a);
+}
+
+// A narrow resonance (a gap's piston mode: half-width a = 0.02 rad/s at b = 1.93 rad/s, on a
+// broad heave damping), the case of the two-body point absorber (docs/wec-point-absorber.md).
+// Sampled 0.07 rad/s apart, the table misses the peak's shape and A(w) rebuilt from its kernel
+// departs from the closed form by percents at 1.4 rad/s, half a rad/s from the peak (measured
+// 2.9 %); sampled 0.005 apart across the peak, with a kernel long enough for its ringing
+// (7 / a = 350 s), the rebuilt A is within 0.5 % outside the peak (0.11 % at 1.4 rad/s). The
+// automatic truncation of the refined table stops at 2 pi / 0.07 = 90 s, before the ringing has
+// died out, and says so (decayed = false); addedMassMismatch shows it (2.5 % at 1.4 rad/s).
+TEST(RadiationKernel, NarrowResonanceNeedsAFineTableAndALongKernel) {
+  const test::TwoPole broad{5.0e4, 0.6, 1.2}, narrow{1.2e4, 0.02, 1.93};
+  Mat6 A_inf = Mat6::Identity() * 6.0e4;
+  auto tables = [&](const std::vector<double>& omega, std::vector<Mat6>& A, std::vector<Mat6>& B) {
+    A.clear();
+    B.clear();
+    for (double w : omega) {
+      Mat6 a = A_inf, b = Mat6::Zero();
+      a(2, 2) += broad.AminusAinf(w) + narrow.AminusAinf(w);
+      b(2, 2) = broad.B(w) + narrow.B(w);
+      A.push_back(a);
+      B.push_back(b);
+    }
+  };
+  // From w = 0: the two-pole B(0) is not zero, and the table's own value there is used.
+  std::vector<double> coarse, fine;
+  for (int i = 0; i <= 60; ++i) coarse.push_back(0.07 * i);
+  for (double w : coarse)
+    if (w < 1.8 || w > 2.1) fine.push_back(w);
+  for (int i = 1; 1.8 + 0.005 * i < 2.1 - 1e-9; ++i) fine.push_back(1.8 + 0.005 * i);
+  std::sort(fine.begin(), fine.end());
+  std::vector<Mat6> A, B;
+  auto at = [](const std::vector<double>& omega, double w) {
+    return std::size_t(std::min_element(omega.begin(), omega.end(), [&](double x, double y) {
+                         return std::abs(x - w) < std::abs(y - w);
+                       }) - omega.begin());
+  };
+  // Coarse: the peak is missed.
+  tables(coarse, A, B);
+  const RetardationKernel kc = computeRetardationKernel(coarse, B);
+  const std::vector<double> mc = addedMassMismatch(coarse, A, A_inf, kc);
+  std::cout << "A rebuilt vs closed form at 1.4 rad/s: coarse table " << mc[at(coarse, 1.4)];
+  EXPECT_GT(mc[at(coarse, 1.4)], 0.02);
+  // Fine across the peak, kernel 400 s: within 0.5 % outside the peak.
+  tables(fine, A, B);
+  KernelOptions long_kernel;
+  long_kernel.duration = 400.0;
+  const RetardationKernel kf = computeRetardationKernel(fine, B, long_kernel);
+  const std::vector<double> mf = addedMassMismatch(fine, A, A_inf, kf);
+  std::cout << ", fine table " << mf[at(fine, 1.4)];
+  for (std::size_t k = 0; k < fine.size(); ++k)
+    if (fine[k] < 1.8 || fine[k] > 2.1) EXPECT_LT(mf[k], 0.005) << "w = " << fine[k];
+  // Fine, automatic truncation: cut at 2 pi / 0.07 while ringing, and flagged.
+  const RetardationKernel ka = computeRetardationKernel(fine, B);
+  const double ma = addedMassMismatch(fine, A, A_inf, ka)[at(fine, 1.4)];
+  std::cout << ", fine table with the automatic " << ka.duration() << " s kernel " << ma << "\n";
+  EXPECT_FALSE(ka.decayed);
+  EXPECT_GT(ma, 0.01);
+  EXPECT_LT(ka.duration(), 2 * kPi / 0.07 + 1e-9);
 }
 
 TEST(RadiationKernel, RejectsBadTables) {

@@ -74,6 +74,15 @@ Eigen::Matrix<Complex, 6, 6> kernelFourierTransform(const RetardationKernel& ker
 Mat6 dampingFromKernel(const RetardationKernel& kernel, double omega);
 Mat6 addedMassFromKernel(const RetardationKernel& kernel, const Mat6& added_mass_inf, double omega);
 
+// Ogilvie's relation as a check of a table against the kernel made from it: at each tabulated
+// frequency w_k > 0, max_ij |A_ij(w_k) - A'_ij(w_k)| / max_ij |A_ij(w_k)|, with A' rebuilt from K
+// and `added_mass_inf` (addedMassFromKernel); 0 at w_k = 0. A table whose damping has a peak
+// narrower than its frequency spacing (a moonpool's or a gap's piston resonance), or a kernel cut
+// before that peak's ringing has died out, shows here as a mismatch of percents around the peak
+// and beyond it (docs/theory-radiation.md, sec. 2, "Narrow resonances").
+std::vector<double> addedMassMismatch(const std::vector<double>& omega, const std::vector<Mat6>& added_mass,
+                                      const Mat6& added_mass_inf, const RetardationKernel& kernel);
+
 struct AddedMassInfEstimate {
   Mat6 value = Mat6::Zero();   // mean over the frequencies of A(w) + (1/w) int K sin(w t) dt
   Mat6 spread = Mat6::Zero();  // standard deviation over the frequencies (a consistency check)

@@ -163,6 +163,19 @@ Mat6 addedMassFromKernel(const RetardationKernel& kernel, const Mat6& added_mass
   return added_mass_inf - kernelFourierTransform(kernel, omega).imag() / omega;
 }
 
+std::vector<double> addedMassMismatch(const std::vector<double>& omega, const std::vector<Mat6>& added_mass,
+                                      const Mat6& added_mass_inf, const RetardationKernel& kernel) {
+  checkTable(omega, added_mass, "added mass");
+  std::vector<double> mismatch(omega.size(), 0.0);
+  for (std::size_t k = 0; k < omega.size(); ++k) {
+    const double scale = added_mass[k].cwiseAbs().maxCoeff();
+    if (!(omega[k] > 0) || !(scale > 0)) continue;
+    // A(w) = A(inf) - (1/w) int_0^T K(t) sin(w t) dt (Ogilvie 1964; eq. 2 of docs/theory-radiation.md).
+    mismatch[k] = (added_mass[k] - addedMassFromKernel(kernel, added_mass_inf, omega[k])).cwiseAbs().maxCoeff() / scale;
+  }
+  return mismatch;
+}
+
 AddedMassInfEstimate estimateAddedMassInf(const std::vector<double>& omega, const std::vector<Mat6>& added_mass,
                                           const RetardationKernel& kernel) {
   checkTable(omega, added_mass, "added mass");
