@@ -31,7 +31,7 @@ using test::kPtoStiffness;
 // piston resonance of the 1 m gap between float and spar, where the float's B33 peaks near
 // 1.93 rad/s with a half-width of about 0.02 rad/s (and A33 turns negative). On the 0.07 grid
 // alone the piecewise-linear B(w) misses the peak's shape, and the kernel, which rings at the
-// resonance for minutes, was cut at 2 pi / 0.07 = 90 s: A(w) rebuilt from it was 2.7 % low at
+// resonance for minutes, was cut at 2 pi / 0.07 = 90 s: A(w) rebuilt from it was 3 % low at
 // 1.4 rad/s (docs/wec-point-absorber.md, "Causes").
 const double kGapLow = 1.8, kGapHigh = 2.1;
 std::vector<double> kernelFrequencies() {
@@ -50,7 +50,8 @@ TEST(CoupledRadiation, TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto) 
   const double omega = 1.4, amplitude = 0.1, T = 2 * kPi / omega;
   // Bullet's symplectic Euler applies the damping forces (PTO, radiation memory) with the
   // velocity of the step's start, (x_n - x_n-1) / dt, half a step late: an error of first order
-  // in dt, measured 1.9 % at 80 steps per period, 1.3 % at 120, 1.0 % at 160 (docs/wec-point-absorber.md).
+  // in dt, measured on the float 1.9 % at 80 steps per period, 1.25 % at 120, 0.93 % at 160
+  // (docs/wec-point-absorber.md).
   const int per_period = 120;
   Simulation sim(parseScene(test::pointAbsorberScene(omega, amplitude, T / per_period), "rm3-like"));
   auto& bodies = sim.hydro().bodies();
