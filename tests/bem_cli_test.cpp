@@ -3,7 +3,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
+#include "bhydro/bem_multibody.h"
 #include "bhydro/database_io.h"
 #include "bhydro/mesh.h"
 #include "bhydro/mesh_generators.h"
@@ -48,6 +50,82 @@ TEST(bemCli, SolvesAndWritesJsonAndHdf5) {
     ASSERT_EQ(db.excitation.size(), 2u);
     EXPECT_GT(std::abs(db.excitation[0][0][2]), 0.0);
   }
+}
+
+// `bhydro bem SCENE.json`: the scene's floating bodies where they float, solved together, one
+// multi-body database in the world coordinates of the solve (each body's reference point its CG),
+// the same coefficients as the C++ joint solve of the same hulls, readable by `bhydro db`.
+TEST(bemCli, SolvesTheFloatingBodiesOfASceneTogether) {
+  const std::string dir = scratchDir("bem_cli_scene");
+  const std::string cylinder = R"({"generator": "cylinder", "radius": 1, "draft": 1, "freeboard": 0.5, "circumferential": 12,
+      "side_submerged": 2, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
+  const std::string scene = dir + "/two.json";
+  {
+    std::ofstream f(scene);
+    f << R"({"bodies": [{"name": "a", "mesh": )" << cylinder << R"(, "mass": 3220, "cg": [0, 0, -0.3]},
+                        {"name": "b", "mesh": )" << cylinder << R"(, "mass": 3220, "cg": [0, 0, -0.3], "position": [4, 1.5, 0]}],
+        "dt": 0.01})";
+  }
+  const std::string out = dir + "/two_db.json";
+  auto r = runCli("bem " + scene + " --omega 0.8:1.6:3 --heading 0,45 --quiet --out " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const MultiBodyDatabase db = loadMultiBodyDatabase(out);
+  ASSERT_EQ(db.bodyCount(), 2u);
+  EXPECT_EQ(db.bodies[1].name, "b");
+  EXPECT_LT((db.bodies[0].reference_point - Vec3(0, 0, -0.3)).norm(), 1e-12);
+  EXPECT_LT((db.bodies[1].reference_point - Vec3(4, 1.5, -0.3)).norm(), 1e-12);  // world: the CG
+  ASSERT_EQ(db.added_mass[0].rows(), 12);
+  ASSERT_EQ(db.excitation.size(), 2u);
+  EXPECT_EQ(db.excitation[0][0].size(), 12);
+  EXPECT_FALSE(db.rao.empty());             // the scene's masses
+  EXPECT_FALSE(db.drift_near_field.empty());  // per body
+  EXPECT_TRUE(db.has_added_mass_inf);
+  // The C++ joint solve of the same hulls (the scene's cylinder, the second moved to its place).
+  CylinderSpec c;
+  c.radius = 1;
+  c.draft = 1;
+  c.freeboard = 0.5;
+  c.circumferential = 12;
+  c.side_submerged = 2;
+  c.side_above = 1;
+  c.bottom_rings = 2;
+  c.deck_rings = 1;
+  std::vector<bem::MultiBodyHull> hulls(2);
+  for (int k = 0; k < 2; ++k) {
+    const Vec3 at = k == 0 ? Vec3::Zero() : Vec3(4, 1.5, 0);
+    hulls[k].name = k == 0 ? "a" : "b";
+    hulls[k].hull = makeVerticalCylinder(c);
+    for (auto& v : hulls[k].hull.vertices) v += at;
+    hulls[k].reference_point = at + Vec3(0, 0, -0.3);
+  }
+  bem::BemOptions o;
+  o.omega = {0.8, 1.2, 1.6};
+  o.heading = {0.0, kPi / 4};
+  o.lid = true;
+  o.drift = false;
+  const bem::MultiBodyBemResult cpp = bem::solveMultiBody(hulls, o);
+  for (std::size_t w = 0; w < 3; ++w) {
+    EXPECT_LT((db.added_mass[w] - cpp.added_mass[w]).norm(), 1e-9 * cpp.added_mass[w].norm());
+    EXPECT_LT((db.damping[w] - cpp.damping[w]).norm(), 1e-9 * cpp.damping[w].norm());
+    EXPECT_GT(cpp.block(cpp.added_mass[w], 0, 1).norm(), 1e-3 * cpp.block(cpp.added_mass[w], 0, 0).norm());
+    for (std::size_t h = 0; h < 2; ++h)
+      EXPECT_LT((db.excitation[h][w] - cpp.excitation[h][w]).norm(), 1e-9 * cpp.excitation[h][w].norm());
+  }
+  // `bhydro db` reads it; BEMIO holds the same.
+  r = runCli("db info " + out);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("bodies        2"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("'b': reference point (4, 1.5, -0.3)"), std::string::npos) << r.output;
+  r = runCli("db convert " + out + " " + dir + "/two_db.h5");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const MultiBodyDatabase h5 = loadMultiBodyDatabase(dir + "/two_db.h5");
+  for (std::size_t w = 0; w < 3; ++w) EXPECT_EQ(h5.added_mass[w], db.added_mass[w]);
+  EXPECT_EQ(h5.drift_near_field[1][2], db.drift_near_field[1][2]);
+  EXPECT_EQ(h5.rao[1][2], db.rao[1][2]);
+  // What the scene says is not taken from the command line.
+  expectFailure("bem " + scene + " --cg 0,0,0 --omega 1:2:2 --out " + dir + "/x.json", "--cg: the scene");
+  expectFailure("bem " + scene + " --depth 20 --omega 1:2:2 --out " + dir + "/x.json", "--depth: the scene");
+  expectFailure("bem " + dir + "/missing.json --omega 1:2:2 --out " + dir + "/x.json", "missing.json");
 }
 
 TEST(bemCli, RejectsBadInput) {

@@ -1,12 +1,15 @@
 // Several bodies in one panel solve (plugin/src/core/bem/multibody.cpp): far apart they are each
 // alone; close together the 12 x 12 added mass is symmetric across bodies, the Haskind relation
-// holds per body and the damping balances the energy radiated to infinity.
+// holds per body and the damping balances the energy radiated to infinity. The mean drift per
+// body: one body is the one-body solver's, far apart each alone, and close together the bodies'
+// near-field drifts sum to the far-field drift of the group (momentum conservation).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
 
 #include "bhydro/bem_multibody.h"
+#include "bhydro/bem_solver.h"
 #include "bhydro/mesh_generators.h"
 
 namespace bhydro::bem {
@@ -54,6 +57,19 @@ double differenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const 
   return worst;
 }
 
+// The largest difference of body k's near-field drift (all components, headings, frequencies)
+// between a joint solve and the body alone, relative to the largest drift force alone.
+double driftDifferenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const MultiBodyBemResult& alone) {
+  double worst = 0.0, scale = 0.0;
+  for (std::size_t h = 0; h < both.heading.size(); ++h)
+    for (std::size_t w = 0; w < both.omega.size(); ++w) {
+      const Eigen::VectorXd mine = both.drift_near_field[h][w].segment<6>(Eigen::Index(6 * k));
+      worst = std::max(worst, (mine - alone.drift_near_field[h][w]).cwiseAbs().maxCoeff());
+      scale = std::max(scale, alone.drift_near_field[h][w].head<3>().norm());
+    }
+  return worst / scale;
+}
+
 TEST(BemMultiBody, BodiesFiftyDiametersApartEqualEachAlone) {
   BemOptions o;
   o.omega = {0.4, 0.6};  // kR = 1.6 and 3.7 at R = 100 m
@@ -67,6 +83,11 @@ TEST(BemMultiBody, BodiesFiftyDiametersApartEqualEachAlone) {
   EXPECT_LT(da, 1e-3);
   EXPECT_LT(db, 1e-3);
   EXPECT_LT(relative(both.block(both.added_mass_inf, 0, 0), alone_a.added_mass_inf), 1e-3);
+  const double drift_a = driftDifferenceFromAlone(both, 0, alone_a), drift_b = driftDifferenceFromAlone(both, 1, alone_b);
+  std::cout << "50 D apart vs alone: near-field drift differs by " << drift_a << ", " << drift_b
+            << " of the largest drift force\n";
+  EXPECT_LT(drift_a, 1e-3);
+  EXPECT_LT(drift_b, 1e-3);
   // In shorter waves each body's scattered wave still reaches the other at 50 D (it decays only
   // like (k R)^-1/2): a real interaction, which falls as the bodies move apart.
   BemOptions shorter = o;
@@ -121,6 +142,72 @@ TEST(BemMultiBody, CloseBodiesSymmetricHaskindAndEnergyBalance) {
               << "; |A_ab - A_ba^T| / |A_ab| = "
               << (r.block(A, 0, 1) - r.block(A, 1, 0).transpose()).norm() / r.block(A, 0, 1).norm() << "\n";
   }
+}
+
+// One body in the multi-body solve: its drift (near field on its hull, far field) is the one-body
+// solver's (solveHydroDatabase, another code path), freely floating with its RAOs.
+TEST(BemMultiBody, OneBodysDriftIsTheOneBodySolversDrift) {
+  BemOptions o;
+  o.omega = {0.9, 1.5};
+  o.heading = {0.0, kPi / 3};
+  o.lid = true;
+  MultiBodyHull a = cylinderAt("a", Vec3(0, 0, 0));
+  const double mass = o.density * kPi;  // floats at its 1 m draft
+  a.mass.diagonal() << mass, mass, mass, 0.4 * mass, 0.4 * mass, 0.5 * mass;
+  const MultiBodyBemResult joint = solveMultiBody({a}, o);
+  BemOptions one = o;
+  one.reference_point = a.reference_point;
+  one.mass = a.mass;
+  const HydroDatabase alone = solveHydroDatabase(a.hull, one);
+  ASSERT_EQ(joint.drift_near_field.size(), 2u);
+  for (std::size_t h = 0; h < 2; ++h)
+    for (std::size_t w = 0; w < 2; ++w) {
+      const double scale = alone.drift_near_field[h][w].head<3>().norm();
+      ASSERT_GT(scale, 0.0);
+      // The same equations (the joint solve's panels in another order): round-off.
+      EXPECT_LT((joint.drift_near_field[h][w] - alone.drift_near_field[h][w]).cwiseAbs().maxCoeff(), 1e-8 * scale);
+      EXPECT_NEAR(joint.drift_far_field_group[h][w].x(), alone.drift_far_field[h][w][0], 1e-8 * scale);
+      EXPECT_NEAR(joint.drift_far_field_group[h][w].y(), alone.drift_far_field[h][w][1], 1e-8 * scale);
+    }
+}
+
+// Two fixed hemispheres of radius 1 m whose centres are 3 m apart. The far field sees the group
+// only, the near field each hull: by momentum conservation the two bodies' near-field F_x, F_y
+// sum to the group's far-field drift, within the near field's accuracy on a hemisphere (about
+// 1 - 2 % at kR = 0.5 - 2 alone with 600 panels: tests/bem_near_field_drift_test.cpp).
+TEST(BemMultiBody, BodiesNearFieldDriftsSumToTheGroupsFarField) {
+  BemOptions o;
+  o.omega = {2.2, 3.1};  // kR = 0.5, 1
+  o.heading = {0.0, kPi / 3};
+  o.lid = true;
+  auto hemisphere = [](const std::string& name, const Vec3& c) {
+    MultiBodyHull h;
+    h.name = name;
+    h.hull = makeSphere(1.0, 16, 32, c);
+    h.reference_point = c;
+    return h;
+  };
+  const MultiBodyBemResult r = solveMultiBody({hemisphere("a", Vec3(0, 0, 0)), hemisphere("b", Vec3(2.4, 1.8, 0))}, o);
+  for (std::size_t h = 0; h < o.heading.size(); ++h)
+    for (std::size_t w = 0; w < o.omega.size(); ++w) {
+      const Eigen::VectorXd& near = r.drift_near_field[h][w];
+      const Eigen::Vector2d sum = near.segment<2>(0) + near.segment<2>(6);
+      const Eigen::Vector2d& far = r.drift_far_field_group[h][w];
+      std::cout << "w = " << o.omega[w] << ", heading " << o.heading[h] << ": near a (" << near[0] << ", " << near[1]
+                << "), b (" << near[6] << ", " << near[7] << "), sum (" << sum.x() << ", " << sum.y() << "), far ("
+                << far.x() << ", " << far.y() << "): " << 100 * (sum - far).norm() / far.norm() << " %\n";
+      EXPECT_LT((sum - far).norm(), 0.03 * far.norm()) << "w = " << o.omega[w] << ", heading " << o.heading[h];
+    }
+  // Mirror images about y = 0 in head seas: equal surge drift, opposite sway drift.
+  BemOptions head = o;
+  head.heading = {0.0};
+  head.omega = {3.1};
+  const MultiBodyBemResult m =
+      solveMultiBody({hemisphere("a", Vec3(0, 1.5, 0)), hemisphere("b", Vec3(0, -1.5, 0))}, head);
+  const Eigen::VectorXd& d = m.drift_near_field[0][0];
+  EXPECT_NEAR(d[0], d[6], 1e-6 * std::abs(d[0]));
+  EXPECT_NEAR(d[1], -d[7], 1e-6 * std::abs(d[0]));
+  EXPECT_GT(std::abs(d[1]), 1e-3 * std::abs(d[0]));  // the bodies push each other sideways
 }
 
 }  // namespace

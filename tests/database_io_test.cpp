@@ -329,7 +329,95 @@ std::vector<double> readDataset(const std::string& file, const std::string& path
   return v;
 }
 
+// Two bodies from the synthetic one: the second a copy 30 m away, the interaction blocks a tenth
+// of the body's own, every optional table (RAOs, A(0), near- and far-field drift) filled.
+MultiBodyDatabase twoBodies(bool with_inf) {
+  HydroDatabase one = syntheticDatabase(true);
+  one.rao = one.excitation;
+  one.drift_near_field.assign(one.heading.size(), std::vector<Vec6>(one.omega.size()));
+  for (std::size_t h = 0; h < one.heading.size(); ++h)
+    for (std::size_t w = 0; w < one.omega.size(); ++w)
+      for (int k = 0; k < 6; ++k) one.drift_near_field[h][w][k] = 1e3 * std::sin(1.0 + h + 3.0 * w + 7.0 * k);
+  one.drift_far_field = one.drift_near_field;
+  one.mass_matrix = Mat6::Identity() * 5e4;
+  MultiBodyDatabase two = MultiBodyDatabase::fromSingle(one, "a");
+  two.bodies.push_back(two.bodies[0]);
+  two.bodies[1].name = "b";
+  two.bodies[1].reference_point += Vec3(30, 0, 0);
+  auto grow = [](Eigen::MatrixXd& m) {
+    Eigen::MatrixXd g(12, 12);
+    g << m, 0.1 * m, 0.1 * m.transpose(), m;
+    m = g;
+  };
+  for (auto& m : two.added_mass) grow(m);
+  for (auto& m : two.damping) grow(m);
+  grow(two.added_mass_inf);
+  grow(two.added_mass_zero);
+  two.has_added_mass_inf = with_inf;
+  if (!with_inf) two.added_mass_inf.resize(0, 0);
+  for (auto* t : {&two.excitation, &two.froude_krylov, &two.diffraction, &two.rao})
+    for (auto& row : *t)
+      for (auto& v : row) {
+        Eigen::VectorXcd g(12);
+        g << v, Complex(0.5, 0.25) * v;
+        v = g;
+      }
+  for (auto* t : {&two.drift_near_field, &two.drift_far_field})
+    for (auto& row : *t)
+      for (auto& v : row) {
+        Eigen::VectorXd g(12);
+        g << v, -0.5 * v;
+        v = g;
+      }
+  return two;
+}
+
 }  // namespace
+
+// Several bodies in BEMIO (saveMultiBodyBemio): every body, its rows of the 12 x 12 matrices with
+// the interaction blocks, its IRF K_ab rows [6][12][Nt] / rho (WEC-Sim's layout for several
+// bodies), its drift, RAOs and A(0), read back bit-exact.
+TEST(DatabaseBemio, SeveralBodiesRoundTripWithTheirIrfAndDrift) {
+  const std::string dir = test::scratchDir("database_bemio_two");
+  const MultiBodyDatabase two = twoBodies(true);
+  saveMultiBodyBemio(two, dir + "/two.h5");
+  const MultiBodyDatabase back = readBemio(dir + "/two.h5");
+  ASSERT_EQ(back.bodyCount(), 2u);
+  EXPECT_EQ(back.bodies[1].name, "b");
+  for (std::size_t b = 0; b < 2; ++b) {
+    SCOPED_TRACE("body " + std::to_string(b + 1));
+    expectEqual(two.body(b), back.body(b), 0.0);
+  }
+  for (std::size_t w = 0; w < two.omega.size(); ++w) {
+    EXPECT_EQ(back.added_mass[w], two.added_mass[w]);
+    EXPECT_EQ(back.damping[w], two.damping[w]);
+  }
+  EXPECT_EQ(back.added_mass_inf, two.added_mass_inf);
+  EXPECT_EQ(back.added_mass_zero, two.added_mass_zero);
+  // Body 2's IRF rows: K_21 in columns 0..5, K_22 in 6..11, on the diagonal blocks' time grid.
+  const auto t = readDataset(dir + "/two.h5", "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/t");
+  const auto k = readDataset(dir + "/two.h5", "/body2/hydro_coeffs/radiation_damping/impulse_response_fun/K");
+  const auto kernels = computeCoupledRetardationKernels(two.omega, two.damping);
+  const std::size_t nt = t.size();
+  ASSERT_EQ(nt, kernels[1][0].samples.size());
+  ASSERT_EQ(k.size(), 6 * 12 * nt);
+  EXPECT_DOUBLE_EQ(t[5], 5 * kernels[1][0].dt);
+  EXPECT_DOUBLE_EQ(k[(2 * 12 + 2) * nt + 3], kernels[1][0].samples[3](2, 2) / two.density);
+  EXPECT_DOUBLE_EQ(k[(2 * 12 + 8) * nt + 3], kernels[1][1].samples[3](2, 2) / two.density);
+  EXPECT_NE(kernels[1][0].samples[3](2, 2), 0.0);
+  // The cross kernel is the kernel of the cross damping: K_21 = (2/pi) int B_21 cos(w t) dw.
+  std::vector<Mat6> b21;
+  for (const auto& m : two.damping) b21.push_back(m.block<6, 6>(6, 0));
+  KernelOptions same_grid;
+  same_grid.time_step = kernels[1][0].dt;
+  same_grid.duration = kernels[1][0].duration();
+  EXPECT_DOUBLE_EQ(computeRetardationKernel(two.omega, b21, same_grid).samples[3](2, 2), kernels[1][0].samples[3](2, 2));
+  // Without A(inf): WEC-Sim's inf_freq holds Ogilvie's estimate per block, flagged, not read back as A(inf).
+  saveMultiBodyBemio(twoBodies(false), dir + "/no_inf.h5");
+  EXPECT_EQ(readDataset(dir + "/no_inf.h5", "/body2/hydro_coeffs/added_mass/inf_freq").size(), 72u);
+  EXPECT_EQ(readDataset(dir + "/no_inf.h5", "/bullet_hydro/added_mass_inf_estimated")[0], 1.0);
+  EXPECT_FALSE(readBemio(dir + "/no_inf.h5").has_added_mass_inf);
+}
 
 // A file in WEC-Sim's layout with hand-chosen normalised values: the reader must multiply by
 // rho, rho w, rho g and conjugate (exp(+i w t) -> exp(-i w t)).

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "bhydro/bem_multibody.h"
+#include "bhydro/coupled_radiation.h"
 #include "bhydro/scene.h"
 
 namespace bhydro::test {
@@ -40,21 +41,6 @@ inline std::string pointAbsorberScene(double omega, double amplitude, double dt,
 
 // The scene's hulls where they float (world coordinates, CGs as reference points, the mass and
 // inertia Bullet integrates): the input of the joint panel solve.
-inline std::vector<bem::MultiBodyHull> hullsOf(Simulation& sim) {
-  std::vector<bem::MultiBodyHull> hulls;
-  for (const auto& b : sim.hydro().bodies()) {
-    bem::MultiBodyHull h;
-    h.name = b->name();
-    h.hull = b->hull();
-    const BodyState s = b->state();
-    for (auto& v : h.hull.vertices) v = s.pose.toWorld(v);
-    h.reference_point = s.pose.position;
-    h.mass.topLeftCorner<3, 3>() = b->mass() * Mat3::Identity();
-    const btVector3 inv = b->rigidBody()->getInvInertiaDiagLocal();
-    h.mass.bottomRightCorner<3, 3>() = Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal();
-    hulls.push_back(h);
-  }
-  return hulls;
-}
+inline std::vector<bem::MultiBodyHull> hullsOf(Simulation& sim) { return multiBodyHulls(sim.hydro()); }
 
 }  // namespace bhydro::test

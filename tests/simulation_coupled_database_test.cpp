@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
 
 #include "bhydro/bem_multibody.h"
@@ -42,8 +43,8 @@ const Solved& solved() {
   return s;
 }
 
-std::string databaseKeys(int body, const std::string& extra = "") {
-  return R"("database": {"file": ")" + solved().file + R"(", "body": )" + std::to_string(body) + extra +
+std::string databaseKeys(int body, const std::string& extra = "", const std::string& file = solved().file) {
+  return R"("database": {"file": ")" + file + R"(", "body": )" + std::to_string(body) + extra +
          R"(}, "forces": {"radiation": "convolution", "diffraction": true}, )";
 }
 
@@ -66,6 +67,83 @@ TEST(SimulationCoupledDatabase, BodiesNamingOneFileMoveAsTheSystemCoupledInCpp) 
   // The same equations summed in another order: round-off only.
   EXPECT_NEAR(f.first, a.first, 1e-9);
   EXPECT_NEAR(f.second, a.second, 1e-9);
+}
+
+// The same system from the file `bhydro bem SCENE.json` writes of the scene itself (the bodies
+// where they float, world coordinates, each reference point its CG), as JSON and as BEMIO.
+TEST(SimulationCoupledDatabase, TheFileBhydroBemWritesOfTheSceneMovesAsTheSystemCoupledInCpp) {
+  const std::string dir = test::scratchDir("simulation_coupled_database_cli");
+  const std::string scene = dir + "/rm3.json", json = dir + "/rm3_db.json", h5 = dir + "/rm3_db.h5";
+  {
+    std::ofstream f(scene);
+    f << test::pointAbsorberScene(kOmega, kAmplitude, kDt);
+  }
+  auto r = test::runCli("bem " + scene + " --omega 0.1:4:40 --heading 0 --quiet --out " + json);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = test::runCli("db convert " + json + " " + h5);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  Simulation api(parseScene(test::pointAbsorberScene(kOmega, kAmplitude, kDt), "rm3-like"));
+  addCoupledHydrodynamics(api.hydro(), {api.hydro().bodies()[0].get(), api.hydro().bodies()[1].get()},
+                          solved().result);
+  const double float_at_rest = api.hydro().bodies()[0]->state().pose.position.z();
+  const int steps = 400;
+  const auto a = heaves(api, steps);
+  ASSERT_GT(std::abs(a.first - float_at_rest), 1e-3);
+  for (const std::string& file : {json, h5}) {
+    SCOPED_TRACE(file);
+    Simulation cli(parseScene(
+        test::pointAbsorberScene(kOmega, kAmplitude, kDt, databaseKeys(1, "", file), databaseKeys(2, "", file)), file));
+    const auto c = heaves(cli, steps);
+    // The same solve (frequencies from W0:W1:N equal 0.1 i to rounding): round-off only.
+    EXPECT_NEAR(c.first, a.first, 1e-9);
+    EXPECT_NEAR(c.second, a.second, 1e-9);
+  }
+}
+
+// Two floating cylinders at their own positions (each mesh about its own origin) coupled through
+// a file in world coordinates (each reference point the body's CG in the world, as
+// `bhydro bem SCENE.json` writes it): the same motion as the system coupled in C++.
+std::string twoCylinders(const std::string& a_keys = "", const std::string& b_keys = "",
+                         const std::string& b_position = "[4, 1.5, 0]") {
+  const std::string mesh = R"({"generator": "cylinder", "radius": 1, "draft": 1, "freeboard": 0.5, "circumferential": 12,
+      "side_submerged": 2, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
+  return R"({"waves": {"type": "regular", "amplitude": 0.1, "omega": 1.5, "heading_deg": 30, "ramp_s": 10},
+    "bodies": [
+      {"name": "a", "mesh": )" + mesh + R"(, "mass": 3220, "cg": [0, 0, -0.3], )" + a_keys + R"("dofs": ["surge", "heave"]},
+      {"name": "b", "mesh": )" + mesh + R"(, "mass": 3220, "cg": [0, 0, -0.3], "position": )" + b_position + ", " + b_keys +
+         R"("dofs": ["surge", "heave"]}],
+    "dt": 0.02})";
+}
+
+TEST(SimulationCoupledDatabase, BodiesAtTheirOwnPositionsReadAFileInWorldCoordinates) {
+  Simulation api(parseScene(twoCylinders(), "two cylinders"));
+  bem::BemOptions o;
+  for (int i = 1; i <= 40; ++i) o.omega.push_back(0.1 * i);
+  o.heading = {kPi / 6};
+  o.lid = true;
+  o.drift = false;
+  const bem::MultiBodyBemResult r = bem::solveMultiBody(test::hullsOf(api), o);
+  EXPECT_LT((r.reference_points[1] - Vec3(4, 1.5, -0.3)).norm(), 1e-12);  // world
+  const std::string file = test::scratchDir("simulation_coupled_database_world") + "/two.json";
+  saveMultiBodyDatabase(bem::toDatabase(r, "two cylinders"), file);
+  addCoupledHydrodynamics(api.hydro(), {api.hydro().bodies()[0].get(), api.hydro().bodies()[1].get()}, r);
+  Simulation from_file(parseScene(twoCylinders(databaseKeys(1, "", file), databaseKeys(2, "", file)), "from the file"));
+  const Vec3 rest = api.hydro().bodies()[1]->state().pose.position;
+  for (int i = 0; i < 300; ++i) {
+    api.step();
+    from_file.step();
+  }
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Vec3 a = api.hydro().bodies()[k]->state().pose.position, f = from_file.hydro().bodies()[k]->state().pose.position;
+    EXPECT_LT((a - f).norm(), 1e-9) << "body " << k;
+  }
+  ASSERT_GT((api.hydro().bodies()[1]->state().pose.position - rest).norm(), 1e-3);
+  // A CG away from the file's reference point (here body b moved by 1 m) is refused, naming both.
+  const std::string e = test::errorOf([&] {
+    Simulation bad(parseScene(twoCylinders(databaseKeys(1, "", file), databaseKeys(2, "", file), "[5, 1.5, 0]"), "moved"));
+  });
+  EXPECT_TRUE(test::contains(e, "body 'b' has its CG at (5, 1.5, -0.3)")) << e;
+  EXPECT_TRUE(test::contains(e, "reference point at (4, 1.5, -0.3)")) << e;
 }
 
 TEST(SimulationCoupledDatabase, DroppingTheInteractionBlocksChangesTheMotion) {

@@ -2,20 +2,27 @@
 //                 [--mass KG --gyration KXX,KYY,KZZ] [--lid auto|none] [--symmetry auto|none]
 //                 [--solver dense|fast|auto]
 //                 --out FILE.json|FILE.h5 [--qtf FILE.json|FILE.12d|FILE.dat]
+// bhydro bem SCENE.json --omega W0:W1:N [--heading ...] [--lid ...] [--symmetry ...] [--solver ...]
+//                 --out FILE.json|FILE.h5
 // Frequency-domain panel solver (docs/theory-bem.md): radiation and diffraction on the immersed
 // part of a closed hull (calm water at z = 0 of the mesh), written as a hydrodynamic database.
+// Given a scene, every floating body of it where it floats at the start, solved together
+// (bem_multibody.h), written as one multi-body database in the world coordinates of the solve.
 #include <cmath>
 #include <iostream>
 #include <sstream>
 
 #include "bhydro/bem_green_function.h"
+#include "bhydro/bem_multibody.h"
 #include "bhydro/bem_qtf.h"
 #include "bhydro/bem_solver.h"
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
 #include "bhydro/limits.h"
+#include "bhydro/coupled_radiation.h"
 #include "bhydro/qtf_io.h"
 #include "bhydro/mesh.h"
+#include "bhydro/scene.h"
 #include "bem_mpi.h"
 #include "cli_util.h"
 #include "command_registry.h"
@@ -40,6 +47,9 @@ struct Options {
   double density = kDefaultDensity;
   double gravity = kDefaultGravity;
   bool quiet = false;
+  // The options a scene sets itself (its bodies' CGs, masses, placement and its water): given
+  // with a scene they are an error rather than silently ignored.
+  std::vector<const CLI::Option*> per_mesh;
   // --- drift-fd (issue 12): middle-field drift ---
   bool middle_field = false;
   // --- end drift-fd ---
@@ -93,6 +103,61 @@ double solidAngle(const TriangleMesh& m, const Vec3& p) {
   return sum;
 }
 
+// ---- several bodies in one solve (issue 11, branch multibody-bem) ----
+bool isScene(const std::string& path) {
+  const std::size_t dot = path.find_last_of('.');
+  return dot != std::string::npos && path.substr(dot) == ".json";
+}
+
+// Every floating body of the scene where it floats at the start (bem::multiBodyHulls): the
+// scene built without its hydrodynamic models (a database it names may be the file this run
+// writes), in calm water.
+std::vector<bem::MultiBodyHull> sceneHulls(const SceneDef& scene) {
+  SceneDef bare = scene;
+  bare.waves = WavesDef{};
+  for (auto& b : bare.bodies) {
+    b.database.clear();
+    b.database_body = 0;
+    b.forces = BodyForcesDef{};
+    b.flooding = FloodingDef{};
+  }
+  Simulation sim(bare);
+  return multiBodyHulls(sim.hydro());
+}
+
+int runScene(const Options& o, bem::BemOptions b) {
+  for (const CLI::Option* opt : o.per_mesh)
+    if (opt->count() > 0)
+      throw Error(opt->get_name() + ": the scene '" + o.mesh + "' sets it (its bodies' cg, mass, mesh placement and "
+                  "its water): edit the scene instead");
+  if (launchedByMpi())
+    throw Error("bhydro bem SCENE.json: several bodies are solved in one process (run it without mpirun)");
+  const SceneDef scene = loadScene(o.mesh);
+  if (scene.bodies.empty()) throw Error("scene '" + o.mesh + "': no floating body to solve");
+  b.density = scene.water.density;
+  b.gravity = scene.water.gravity;
+  b.depth = scene.water.depth;
+  b.source = "bhydro bem " + o.mesh;
+  bem::validateBemOptions(b);
+  const std::vector<bem::MultiBodyHull> hulls = sceneHulls(scene);
+  for (std::size_t k = 0; k < hulls.size(); ++k) {
+    const bem::MultiBodyHull& h = hulls[k];
+    warnAboutWaterplane(h.hull, h.mass(0, 0), b.density, "scene '" + o.mesh + "': body '" + h.name + "'");
+    if (std::abs(solidAngle(h.hull, h.reference_point)) < 2.0 * kPi)
+      std::cerr << "bhydro: warning: scene '" << o.mesh << "': the CG of body '" << h.name << "' lies outside its hull\n";
+  }
+  if (!o.quiet)
+    std::cerr << "bhydro: solving " << hulls.size() << " bodies of '" << o.mesh << "' together, " << b.omega.size()
+              << " frequencies\n";
+  const bem::MultiBodyBemResult r = bem::solveMultiBody(hulls, b);
+  saveMultiBodyDatabase(bem::toDatabase(r, b.source), o.out);
+  if (!o.quiet)
+    std::cerr << "bhydro: wrote " << o.out << " (" << r.bodyCount() << " bodies, " << r.omega.size() << " frequencies, "
+              << r.heading.size() << " headings)\n";
+  return 0;
+}
+// ---- end several bodies ----
+
 int run(const Options& o) {
   if (o.out.empty()) throw Error("--out FILE.json|FILE.h5 is required");
   const std::string ext = o.out.substr(o.out.find_last_of('.') == std::string::npos ? o.out.size() : o.out.find_last_of('.'));
@@ -124,6 +189,11 @@ int run(const Options& o) {
   }
   b.omega = parseOmega(o.omega);
   for (double deg : parseList(o.heading, "--heading")) b.heading.push_back(deg * kPi / 180.0);
+  if (isScene(o.mesh)) {
+    b.lid = o.lid == "auto";
+    b.use_symmetry = o.symmetry == "auto";
+    return runScene(o, b);
+  }
   if (o.cg.empty()) throw Error("--cg X,Y,Z is required");
   b.reference_point = parseVec3(o.cg, "--cg");
   if (o.mass != 0.0 || !o.gyration.empty()) {
@@ -194,8 +264,10 @@ const bool registered = registerCommand(
        app.footer(mpiBuiltIn() ? "MPI: built in. `mpirun -n R bhydro bem ...` deals the frequencies over R ranks, rank 0 "
                                  "writes the database (the same file as one process)."
                                : "MPI: not built in (this bhydro was built without libopenmpi-dev).");
-       app.add_option("mesh", o->mesh, "Closed hull mesh (calm water at z = 0)")->required();
-       app.add_option("--cg", o->cg, "CG (reference point) in mesh coordinates, X,Y,Z (m)")->required();
+       app.add_option("mesh", o->mesh,
+                      "Closed hull mesh (calm water at z = 0), or a scene SCENE.json: all its floating bodies solved together")
+           ->required();
+       app.add_option("--cg", o->cg, "CG (reference point) in mesh coordinates, X,Y,Z (m); required for a mesh");
        app.add_option("--depth", o->depth, "Water depth: inf (default) or metres; a hull may stand on the bed (its base panels there are dropped)");
        app.add_option("--omega", o->omega, "Frequencies W0:W1:N (rad/s)")->required();
        app.add_option("--heading", o->heading, "Wave headings, degrees, comma-separated (default 0)");
@@ -221,6 +293,9 @@ const bool registered = registerCommand(
                       "WAMIT FILE.12d or NEMOH FILE.dat; freely floating with --mass");
        // ---- end slow drift ----
        o->transform.addTo(app);
+       for (const char* name : {"--cg", "--mass", "--gyration", "--depth", "--density", "--gravity", "--middle-field",
+                                "--qtf", "--translate", "--rotate", "--scale"})
+         o->per_mesh.push_back(app.get_option(name));
        return [o] { return run(*o); };
      }});
 

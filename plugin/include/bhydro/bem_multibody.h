@@ -35,7 +35,18 @@ struct MultiBodyBemResult {
   Eigen::MatrixXd hydrostatic_stiffness;  // 6B x 6B, block diagonal, each about its reference point
   Eigen::MatrixXd mass;                   // 6B x 6B, block diagonal
   std::vector<double> volume;             // m^3, per body
+  std::vector<Vec3> center_of_buoyancy;   // m, world, per body
   std::vector<std::vector<Eigen::VectorXcd>> rao;  // [h][w] 6B, when every body has a mass
+  // Mean drift (BemOptions::drift), per unit wave amplitude squared, the bodies freely floating
+  // when every body has a mass (their coupled RAOs), fixed otherwise, [h][w]:
+  // drift_near_field: 6B, each body's near-field (pressure integration) force and moment about its
+  // reference point, on its own hull, in the total first-order field of the joint solve
+  // (incident + diffraction + every body's radiation; bem_near_field_drift.h);
+  // drift_far_field_group: (F_x, F_y) on the whole group by the far-field momentum balance
+  // (Maruo), which cannot be split between the bodies: it equals the sum of the bodies' near-field
+  // F_x, F_y.
+  std::vector<std::vector<Eigen::VectorXd>> drift_near_field;
+  std::vector<std::vector<Eigen::Vector2d>> drift_far_field_group;
   std::size_t bodyCount() const { return names.size(); }
   // Body b's own 6 x 6 block, or the interaction block (a, b).
   Mat6 block(const Eigen::MatrixXd& m, std::size_t a, std::size_t b) const {
@@ -44,8 +55,8 @@ struct MultiBodyBemResult {
 };
 
 // Solves all bodies together (BemOptions: frequencies, headings, depth, density, lid per body,
-// symmetry when the whole panel set has it; reference_point, mass and the extra matrices are
-// ignored: each body brings its own). Throws bhydro::Error naming the body for a bad hull.
+// symmetry when the whole panel set has it, drift; reference_point, mass and the extra matrices
+// are ignored: each body brings its own). Throws bhydro::Error naming the body for a bad hull.
 MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, const BemOptions& options);
 
 // The coupled 6B equations of motion at frequency index w and heading index h, with extra
@@ -58,7 +69,8 @@ Eigen::VectorXcd solveCoupledMotion(const MultiBodyBemResult& r, std::size_t w, 
 // whose origin is at `mesh_origin` (world, axes parallel to the world's): its own 6 x 6 blocks
 // (the interaction blocks are left out: HydroWorld::setCoupledAddedMass and
 // addCoupledRadiation() take them), its excitation from the joint solve with the phase referred
-// to the mesh origin, X' = X exp(-i k (x_o cos b + y_o sin b)), its hydrostatics.
+// to the mesh origin, X' = X exp(-i k (x_o cos b + y_o sin b)) (its RAOs likewise), its
+// hydrostatics and its near-field drift.
 HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec3& mesh_origin);
 // The 6 x 6 block (a, b) of each frequency's damping (for the kernels K_ab across bodies).
 std::vector<Mat6> dampingBlocks(const MultiBodyBemResult& r, std::size_t a, std::size_t b);

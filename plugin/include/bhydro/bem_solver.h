@@ -192,6 +192,11 @@ class BemSolver {
   Eigen::Vector2d farFieldDrift(const FrequencyResult& r, std::size_t h, double heading, const CVec6& xi) const;
   // All headings of r at once (xi[h] per heading): the far-field factors are computed once.
   std::vector<Eigen::Vector2d> farFieldDrift(const FrequencyResult& r, const std::vector<CVec6>& xi) const;
+  // The same for a disturbance given on the panels: phi_d and dphi_d/dn at the centroids, N x r's
+  // headings (the diffraction and every body's radiation of several bodies in one panel mesh,
+  // bem_multibody.h). Only r's omega, wavenumber and headings are used.
+  std::vector<Eigen::Vector2d> farFieldDrift(const FrequencyResult& r, const Eigen::MatrixXcd& phi,
+                                             const Eigen::MatrixXcd& vn) const;
 
  private:
   Mat6 limitAddedMass(double image_sign) const;

@@ -27,4 +27,10 @@ struct CoupledHydrodynamicsOptions {
 void addCoupledHydrodynamics(HydroWorld& world, const std::vector<FloatingBody*>& bodies,
                              const bem::MultiBodyBemResult& solution, const CoupledHydrodynamicsOptions& options = {});
 
+// The world's bodies where they are now, as the joint panel solve takes them
+// (bem::solveMultiBody; `bhydro bem SCENE.json`): each hull in world coordinates, its CG the
+// reference point, its mass and its inertia (the principal moments turned to world axes,
+// R diag(I) R^T) as the mass matrix about the CG.
+std::vector<bem::MultiBodyHull> multiBodyHulls(const HydroWorld& world);
+
 }  // namespace bhydro

@@ -67,6 +67,14 @@ inline RetardationKernel computeRetardationKernel(const HydroDatabase& db, const
   return computeRetardationKernel(db.omega, db.damping, options);
 }
 
+// The kernels K_ab(t) of B bodies solved together (damping[w] 6B x 6B, blocks B_ab), [a][b], on
+// one time grid: that of the diagonal blocks' kernels (the finest step, the longest decay) where
+// `options` leave time_step or duration at 0, so that a cross kernel is truncated no earlier than
+// the bodies' own (docs/theory-radiation.md, "Several bodies").
+std::vector<std::vector<RetardationKernel>> computeCoupledRetardationKernels(const std::vector<double>& omega,
+                                                                             const std::vector<Eigen::MatrixXd>& damping,
+                                                                             const KernelOptions& options = {});
+
 // int_0^T K(t) exp(i w t) dt for the sampled kernel taken piecewise linear (Filon): the real part
 // is B(w), the imaginary part is w (A(inf) - A(w)).
 Eigen::Matrix<Complex, 6, 6> kernelFourierTransform(const RetardationKernel& kernel, double omega);

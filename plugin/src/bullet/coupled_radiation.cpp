@@ -1,6 +1,8 @@
 // Coupled radiation and diffraction of bodies solved together (bhydro/coupled_radiation.h).
 #include "bhydro/coupled_radiation.h"
 
+#include <btBulletDynamicsCommon.h>
+
 #include <algorithm>
 #include <memory>
 
@@ -57,24 +59,13 @@ void addCoupledHydrodynamics(HydroWorld& world, const std::vector<FloatingBody*>
     if (!b) throw Error("coupled hydrodynamics: null body");
   world.setCoupledAddedMass(bodies, r.added_mass_inf);
   if (o.radiation != "none") {
-    // One time grid for every block: that of the diagonal blocks' kernels (finest step, longest
-    // decay), so the cross kernels are truncated no earlier than the bodies' own.
-    KernelOptions ko = o.kernel;
-    if (ko.time_step <= 0.0 || ko.duration <= 0.0) {
-      double dt = 1e300, duration = 0.0;
-      for (std::size_t a = 0; a < n; ++a) {
-        const RetardationKernel k = computeRetardationKernel(r.omega, bem::dampingBlocks(r, a, a), o.kernel);
-        dt = std::min(dt, k.dt);
-        duration = std::max(duration, k.duration());
-      }
-      if (ko.time_step <= 0.0) ko.time_step = dt;
-      if (ko.duration <= 0.0) ko.duration = duration;
-    }
+    // One time grid for every block (computeCoupledRetardationKernels).
+    const auto kernels = computeCoupledRetardationKernels(r.omega, r.damping, o.kernel);
     for (std::size_t a = 0; a < n; ++a)
       for (std::size_t b = 0; b < n; ++b) {
         RadiationModelOptions options;
         options.database_to_body = bodies[a]->meshToBody().orientation;
-        const RetardationKernel k = computeRetardationKernel(r.omega, bem::dampingBlocks(r, a, b), ko);
+        const RetardationKernel& k = kernels[a][b];
         std::unique_ptr<ForceModel> model = memoryModel(k, o.radiation, options);
         if (a == b)
           bodies[a]->addForceModel(std::move(model));
@@ -90,6 +81,25 @@ void addCoupledHydrodynamics(HydroWorld& world, const std::vector<FloatingBody*>
       bodies[a]->addForceModel(std::move(diffraction));
     }
   }
+}
+
+std::vector<bem::MultiBodyHull> multiBodyHulls(const HydroWorld& world) {
+  std::vector<bem::MultiBodyHull> hulls;
+  for (const auto& b : world.bodies()) {
+    bem::MultiBodyHull h;
+    h.name = b->name();
+    h.hull = b->hull();
+    const BodyState s = b->state();
+    for (auto& v : h.hull.vertices) v = s.pose.toWorld(v);
+    h.reference_point = s.pose.position;
+    h.mass.topLeftCorner<3, 3>() = b->mass() * Mat3::Identity();
+    // Bullet's body frame is the principal axes of inertia (hydro_world.h).
+    const btVector3 inv = b->rigidBody()->getInvInertiaDiagLocal();
+    const Mat3 R = s.pose.orientation.toRotationMatrix();
+    h.mass.bottomRightCorner<3, 3>() = R * Vec3(1 / inv.x(), 1 / inv.y(), 1 / inv.z()).asDiagonal() * R.transpose();
+    hulls.push_back(h);
+  }
+  return hulls;
 }
 
 }  // namespace bhydro

@@ -358,11 +358,27 @@ std::map<std::string, std::vector<std::size_t>> coupledGroups(const SceneDef& sc
   return groups;
 }
 
+// Where body m's mesh origin lies in the coordinates of its group's multi-body file
+// (docs/scene-format.md, "Bodies solved together"): at the file's origin when the group's bodies
+// share one position (the file's coordinates are their mesh coordinates, its origin at that
+// position), else at the body's position (the file's coordinates are the world's, as
+// `bhydro bem SCENE.json` writes them; addCoupledGroup checks each CG against the file).
+bool sharePosition(const SceneDef& scene, const std::vector<std::size_t>& members) {
+  for (std::size_t k : members)
+    if ((scene.bodies[k].position - scene.bodies[members.front()].position).norm() > 1e-9) return false;
+  return true;
+}
+
+Vec3 meshOriginInFile(const SceneDef& scene, const std::vector<std::size_t>& members, std::size_t m) {
+  return sharePosition(scene, members) ? Vec3::Zero() : scene.bodies[m].position;
+}
+
 // The radiation of a group of bodies from one multi-body file, solved together: the 6N x 6N
 // A(inf) with the bodies' accelerations and the memory of every body's motion on every body
 // (addCoupledHydrodynamics, docs/theory-radiation.md, "Several bodies"), all blocks moved to the
-// bodies' CGs. The file's coordinates are each body's mesh coordinates, so the bodies must keep
-// the file's relative placement: one position for all, mesh axes parallel to the world's.
+// bodies' CGs. The bodies keep the file's relative placement, mesh axes parallel to the world's:
+// either one position for all (the file's coordinates their mesh coordinates) or each body's CG
+// in the world at its reference point in the file (the file's coordinates the world's).
 void addCoupledGroup(HydroWorld& world, const SceneDef& scene, const std::string& file,
                      const std::vector<std::size_t>& members) {
   const BodySceneDef& first = scene.bodies[members.front()];
@@ -385,10 +401,6 @@ void addCoupledGroup(HydroWorld& world, const SceneDef& scene, const std::string
     if (!b.orientation_deg.isZero())
       throw Error(where + ": " + body + " has an orientation: the file's coordinates are the bodies' mesh coordinates, "
                   "so bodies coupled through it keep mesh axes parallel to the world's (orientation [0, 0, 0])");
-    if ((b.position - first.position).norm() > 1e-9)
-      throw Error(where + ": " + body + " has position (" + std::to_string(b.position.x()) + ", " +
-                  std::to_string(b.position.y()) + ", " + std::to_string(b.position.z()) + ") and '" + first.name +
-                  "' another: the file places the bodies relative to each other, so they share one position");
     const DatabaseOverrides &o = b.database_overrides, &f = first.database_overrides;
     auto same = [](double x, double y) { return (std::isnan(x) && std::isnan(y)) || x == y; };
     if (!same(o.density, f.density) || !same(o.length_scale, f.length_scale) || !same(o.depth, f.depth) ||
@@ -396,26 +408,50 @@ void addCoupledGroup(HydroWorld& world, const SceneDef& scene, const std::string
       throw Error(where + ": " + body + " reads the file with other database keys (density, length_scale, depth, "
                   "reference_point) than '" + first.name + "'");
     file_bodies.push_back(std::size_t(b.database_body - 1));
-    cgs.push_back(b.cg);
+    cgs.push_back(b.cg + meshOriginInFile(scene, members, m));  // file coordinates
     bodies.push_back(world.bodies().at(m).get());
   }
+  const bool world_coordinates = !sharePosition(scene, members);
+  MultiBodyDatabase group;
   try {
-    MultiBodyDatabase group = selectBodies(loadMultiBodyDatabase(file, first.database_overrides), file_bodies);
+    group = selectBodies(loadMultiBodyDatabase(file, first.database_overrides), file_bodies);
+  } catch (const Error& e) {
+    throw Error(where + ": " + e.what());
+  }
+  if (world_coordinates)
+    for (std::size_t k = 0; k < members.size(); ++k) {
+      const Vec3& p = group.bodies[k].reference_point;
+      if ((p - cgs[k]).norm() > 1e-6 * std::max(1.0, p.norm())) {
+        std::ostringstream s;
+        s << where << ": body '" << scene.bodies[members[k]].name << "' has its CG at (" << cgs[k].x() << ", "
+          << cgs[k].y() << ", " << cgs[k].z() << ") in the world and body " << file_bodies[k] + 1
+          << " of the file its reference point at (" << p.x() << ", " << p.y() << ", " << p.z()
+          << "): bodies of a group share one position (the file's coordinates are their mesh coordinates) or "
+             "each has its CG at its reference point in the file (the file's coordinates are the world's, as "
+             "`bhydro bem SCENE.json` writes them)";
+        throw Error(s.str());
+      }
+    }
+  try {
     moveReferencePoints(group, cgs);
     CoupledHydrodynamicsOptions options;
     options.radiation = first.forces.radiation;
     options.diffraction = false;  // per body (addDatabaseModels): the file's excitation is the joint one
-    addCoupledHydrodynamics(world, bodies, bem::fromDatabase(group, first.position), options);
+    const Vec3 file_origin = world_coordinates ? Vec3::Zero() : first.position;
+    addCoupledHydrodynamics(world, bodies, bem::fromDatabase(group, file_origin), options);
   } catch (const Error& e) {
     throw Error(where + ": " + e.what());
   }
 }
 
 // Returns the database (moved to the CG), which the Ikeda roll damping may read.
-// `coupled`: the body's radiation (A(inf) and memory) comes from its group's joint solution
-// (addCoupledGroup), not from its own blocks.
+// `mesh_origin_in_file` (non-null: the body is coupled): the body's radiation (A(inf) and memory)
+// comes from its group's joint solution (addCoupledGroup), not from its own blocks, and the file's
+// coordinates place the body's mesh origin there (meshOriginInFile).
 HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const TriangleMesh& mesh, const Mat3& inertia,
-                                const SceneDef& scene, const std::string& where, const WaveField& waves, bool coupled) {
+                                const SceneDef& scene, const std::string& where, const WaveField& waves,
+                                const Vec3* mesh_origin_in_file) {
+  const bool coupled = mesh_origin_in_file != nullptr;
   HydroDatabase db;
   // "complete" is "total" plus the moving body's motion and rotation terms (MovingBodyTermsModel).
   const bool total_velocity = b.forces.quadratic_velocity == "total" || b.forces.quadratic_velocity == "complete";
@@ -428,6 +464,13 @@ HydroDatabase addDatabaseModels(FloatingBody& fb, const BodySceneDef& b, const T
                  for (const auto& w : all.warnings) std::fprintf(stderr, "bhydro: warning: %s: %s\n", where.c_str(), w.c_str());
                  return selectBody(all, b.database_body);
                }();
+    if (coupled && !mesh_origin_in_file->isZero()) {
+      // From the file's (world) coordinates to the mesh's: reference point and phases moved to
+      // the mesh origin (bem::bodyDatabase, X' = X exp(-i k (x_o cos b + y_o sin b))).
+      const std::string source = db.source;
+      db = bem::bodyDatabase(bem::fromDatabase(MultiBodyDatabase::fromSingle(db, b.name)), 0, *mesh_origin_in_file);
+      db.source = source;
+    }
     db.validate();
     for (const auto& w : checkDampingPassivity(db))
       std::fprintf(stderr, "bhydro: warning: %s: %s\n", where.c_str(), w.c_str());
@@ -678,8 +721,9 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
   world_->setGravity(toBullet(scene_.gravity));
   hydro_ = std::make_unique<HydroWorld>(world_.get(), makeWaveField(scene_));
   const std::map<std::string, std::vector<std::size_t>> coupled_groups = coupledGroups(scene_);
-  std::set<std::size_t> coupled_bodies;
-  for (const auto& group : coupled_groups) coupled_bodies.insert(group.second.begin(), group.second.end());
+  std::map<std::size_t, Vec3> mesh_origin_in_file;  // coupled bodies
+  for (const auto& group : coupled_groups)
+    for (std::size_t m : group.second) mesh_origin_in_file[m] = meshOriginInFile(scene_, group.second, m);
   hydro_->setThreads(scene_.threads);
 
   for (const auto& b : scene_.bodies) {
@@ -745,7 +789,9 @@ Simulation::Simulation(const SceneDef& scene) : scene_(scene), owned_(std::make_
     std::optional<HydroDatabase> db;
     if (!b.database.empty()) {
       const std::size_t index = static_cast<std::size_t>(&b - scene_.bodies.data());
-      db = addDatabaseModels(fb, b, mesh, def.inertia, scene_, where, hydro_->waves(), coupled_bodies.count(index) > 0);
+      const auto in_file = mesh_origin_in_file.find(index);
+      db = addDatabaseModels(fb, b, mesh, def.inertia, scene_, where, hydro_->waves(),
+                             in_file == mesh_origin_in_file.end() ? nullptr : &in_file->second);
     }
     addSecondOrderModel(fb, b, db ? &*db : nullptr, where, hydro_->waves());
     if (b.forces.roll_ikeda) {

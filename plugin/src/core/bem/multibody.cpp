@@ -2,10 +2,12 @@
 #include "bhydro/bem_multibody.h"
 
 #include <Eigen/Dense>
+#include <memory>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "bhydro/bem_near_field_drift.h"
 #include "bhydro/error.h"
 #include "bhydro/hydrostatics.h"
 #include "bhydro/radiation_kernel.h"
@@ -51,6 +53,28 @@ double medianSize(std::vector<double> sizes) {
   return sizes[sizes.size() / 2];
 }
 
+// One body's hull alone, for its near-field drift in the joint solution: its own panels, its
+// reference point and mass (the panel solve itself is the joint one: this solver only supplies
+// the incident wave, the generalised normals and the options on these panels).
+struct BodyDrift {
+  std::unique_ptr<BemSolver> solver;
+  std::unique_ptr<NearFieldDrift> near_field;
+};
+
+BodyDrift bodyDrift(PanelMesh panels, const MultiBodyHull& body, const BemOptions& o) {
+  BemOptions own = o;
+  own.reference_point = body.reference_point;
+  own.mass = body.mass;
+  own.extra_stiffness = own.extra_damping = Mat6::Zero();
+  own.use_symmetry = false;
+  own.solver = BemLinearSolver::dense;
+  own.lid = false;
+  BodyDrift d;
+  d.solver = std::make_unique<BemSolver>(std::move(panels), own);
+  d.near_field = std::make_unique<NearFieldDrift>(*d.solver);
+  return d;
+}
+
 }  // namespace
 
 MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, const BemOptions& o) {
@@ -68,6 +92,8 @@ MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, cons
   PanelMesh all;
   std::vector<std::size_t> first(nb + 1, 0);  // panels of body b: [first[b], first[b + 1])
   std::vector<Vec3> lid;
+  std::vector<BodyDrift> drift;  // per body, with BemOptions::drift
+  const bool with_drift = o.drift && !o.heading.empty();
   bool every_mass = true;
   for (std::size_t b = 0; b < nb; ++b) {
     const MultiBodyHull& body = bodies[b];
@@ -86,11 +112,13 @@ MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, cons
     }
     append(all, one);
     first[b + 1] = all.count();
+    if (with_drift) drift.push_back(bodyDrift(one, body, o));
     const Hydrostatics hs = computeHydrostatics(body.hull, body.reference_point, o.density, o.gravity);
     r.hydrostatic_stiffness.block<6, 6>(Eigen::Index(6 * b), Eigen::Index(6 * b)) = hs.stiffness;
     r.mass.block<6, 6>(Eigen::Index(6 * b), Eigen::Index(6 * b)) = body.mass;
     every_mass &= !body.mass.isZero();
     r.volume.push_back(hs.volume);
+    r.center_of_buoyancy.push_back(hs.center_of_buoyancy);
     r.names.push_back(body.name);
     r.reference_points.push_back(body.reference_point);
   }
@@ -122,6 +150,12 @@ MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, cons
   const std::size_t nh = o.heading.size(), nw = o.omega.size();
   r.froude_krylov.assign(nh, std::vector<Eigen::VectorXcd>(nw));
   r.diffraction = r.excitation = r.haskind = r.froude_krylov;
+  if (every_mass) r.rao.assign(nh, std::vector<Eigen::VectorXcd>(nw));
+  if (with_drift) {
+    r.drift_near_field.assign(nh, std::vector<Eigen::VectorXd>(nw, Eigen::VectorXd::Zero(Eigen::Index(m))));
+    r.drift_far_field_group.assign(nh, std::vector<Eigen::Vector2d>(nw, Eigen::Vector2d::Zero()));
+  }
+  const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
   for (std::size_t w = 0; w < nw; ++w) {
     const double omega = o.omega[w];
     Eigen::MatrixXcd vn(Eigen::Index(n), Eigen::Index(m + nh));
@@ -153,13 +187,46 @@ MultiBodyBemResult solveMultiBody(const std::vector<MultiBodyHull>& bodies, cons
         x[Eigen::Index(j)] = -iwr * s;
       }
       r.haskind[h][w] = x;
+      if (every_mass) r.rao[h][w] = solveCoupledMotion(r, w, h, zero, zero);
     }
-  }
-  if (every_mass) {
-    r.rao.assign(nh, std::vector<Eigen::VectorXcd>(nw));
-    const Eigen::MatrixXd zero = Eigen::MatrixXd::Zero(Eigen::Index(m), Eigen::Index(m));
-    for (std::size_t h = 0; h < nh; ++h)
-      for (std::size_t w = 0; w < nw; ++w) r.rao[h][w] = solveCoupledMotion(r, w, h, zero, zero);
+    if (!with_drift) continue;
+    // Mean drift in the total first-order field of the joint solve, the bodies moving with their
+    // coupled RAOs (fixed without masses): u = -i w xi, the velocities of all 6B modes.
+    FrequencyResult joint;
+    joint.omega = omega;
+    joint.wavenumber = std::isfinite(o.depth) ? solveDispersion(omega, o.depth, o.gravity) : omega * omega / o.gravity;
+    joint.headings = o.heading;
+    Eigen::MatrixXcd u = Eigen::MatrixXcd::Zero(Eigen::Index(m), Eigen::Index(nh));
+    if (every_mass)
+      for (std::size_t h = 0; h < nh; ++h) u.col(Eigen::Index(h)) = Complex(0.0, -omega) * r.rao[h][w];
+    // Far field of the group (Maruo; docs/theory-bem.md, sec. 6): the Kochin function of the
+    // whole disturbance, phi_D + sum_j u_j phi_j, dphi/dn = -dphi_I/dn + sum_j u_j n_j, over
+    // every body's panels.
+    const Eigen::MatrixXcd phi_d = phi.rightCols(Eigen::Index(nh)) + radiation * u;
+    Eigen::MatrixXcd vn_d = normals.cast<Complex>() * u;
+    for (std::size_t h = 0; h < nh; ++h) vn_d.col(Eigen::Index(h)) -= dphi_i[h];
+    const std::vector<Eigen::Vector2d> far = solver.farFieldDrift(joint, phi_d, vn_d);
+    for (std::size_t h = 0; h < nh; ++h) r.drift_far_field_group[h][w] = far[h];
+    // Near field on each body's hull (Pinkster 1980; bem_near_field_drift.h) with body b's own
+    // six modes as its radiation and everything else on its panels (the diffraction and the
+    // other bodies' radiation, whose normal velocity on b is zero) as the diffraction potential.
+    for (std::size_t b = 0; b < nb; ++b) {
+      const Eigen::Index at = Eigen::Index(first[b]), count = Eigen::Index(first[b + 1] - first[b]);
+      const Eigen::Index own = Eigen::Index(6 * b);
+      FrequencyResult mine = joint;
+      mine.radiation_potential = radiation.block(at, own, count, 6);
+      Eigen::MatrixXcd u_others = u;
+      u_others.middleRows(own, 6).setZero();
+      mine.diffraction_potential = phi.block(at, Eigen::Index(m), count, Eigen::Index(nh)) + radiation.middleRows(at, count) * u_others;
+      const BodyDrift& d = drift[b];
+      const PanelVelocities vel = panelVelocities(*d.solver, d.near_field->gradient(), mine);
+      for (std::size_t h = 0; h < nh; ++h) {
+        const CVec6 xi = every_mass ? CVec6(r.rao[h][w].segment<6>(own)) : CVec6::Zero();
+        // F1 = M x'' on a free body (its fluid force: no external force in the joint solve).
+        const CVec6 f1 = (-omega * omega * bodies[b].mass).cast<Complex>() * xi;
+        r.drift_near_field[h][w].segment<6>(own) = d.near_field->drift(mine, vel, h, xi, f1).total();
+      }
+    }
   }
   return r;
 }
@@ -199,6 +266,8 @@ HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec
   db.excitation.assign(table(r.excitation), std::vector<CVec6>(nw));
   db.froude_krylov.assign(table(r.froude_krylov), std::vector<CVec6>(nw));
   db.diffraction.assign(table(r.diffraction), std::vector<CVec6>(nw));
+  db.rao.assign(table(r.rao), std::vector<CVec6>(nw));
+  db.drift_near_field.assign(r.drift_near_field.empty() ? 0 : nh, std::vector<Vec6>(nw));
   const auto phase = incidentPhase(r.omega, r.heading, r.depth, r.gravity, origin);
   for (std::size_t w = 0; w < nw; ++w) {
     for (std::size_t h = 0; h < nh; ++h) {
@@ -206,10 +275,13 @@ HydroDatabase bodyDatabase(const MultiBodyBemResult& r, std::size_t b, const Vec
       if (!db.excitation.empty()) db.excitation[h][w] = shift * r.excitation[h][w].segment<6>(at);
       if (!db.froude_krylov.empty()) db.froude_krylov[h][w] = shift * r.froude_krylov[h][w].segment<6>(at);
       if (!db.diffraction.empty()) db.diffraction[h][w] = shift * r.diffraction[h][w].segment<6>(at);
+      if (!db.rao.empty()) db.rao[h][w] = shift * r.rao[h][w].segment<6>(at);
+      if (!db.drift_near_field.empty()) db.drift_near_field[h][w] = r.drift_near_field[h][w].segment<6>(at);  // no phase
     }
   }
   db.hydrostatic_stiffness = r.block(r.hydrostatic_stiffness, b, b);
   db.volume = r.volume[b];
+  if (b < r.center_of_buoyancy.size()) db.center_of_buoyancy = r.center_of_buoyancy[b] - origin;
   db.mass_matrix = r.block(r.mass, b, b);
   return db;
 }
@@ -243,6 +315,7 @@ MultiBodyDatabase toDatabase(const MultiBodyBemResult& r, const std::string& sou
     body.reference_point = r.reference_points[b];
     body.cg = r.reference_points[b];
     body.volume = b < r.volume.size() ? r.volume[b] : 0.0;
+    if (b < r.center_of_buoyancy.size()) body.center_of_buoyancy = r.center_of_buoyancy[b];
     if (r.hydrostatic_stiffness.size()) body.hydrostatic_stiffness = r.block(r.hydrostatic_stiffness, b, b);
     if (r.mass.size()) body.mass_matrix = r.block(r.mass, b, b);
     db.bodies.push_back(body);
@@ -259,6 +332,7 @@ MultiBodyDatabase toDatabase(const MultiBodyBemResult& r, const std::string& sou
   db.froude_krylov = r.froude_krylov;
   db.diffraction = r.diffraction;
   db.rao = r.rao;
+  db.drift_near_field = r.drift_near_field;
   return db;
 }
 
@@ -274,6 +348,7 @@ MultiBodyBemResult fromDatabase(const MultiBodyDatabase& db, const Vec3& file_or
     r.names.push_back(b.name);
     r.reference_points.push_back(b.reference_point + file_origin);
     r.volume.push_back(b.volume);
+    r.center_of_buoyancy.push_back(b.center_of_buoyancy + file_origin);
   }
   r.omega = db.omega;
   r.heading = db.heading;
@@ -307,6 +382,7 @@ MultiBodyBemResult fromDatabase(const MultiBodyDatabase& db, const Vec3& file_or
   r.froude_krylov = shifted(db.froude_krylov, shift);
   r.diffraction = shifted(db.diffraction, shift);
   r.rao = shifted(db.rao, shift);
+  r.drift_near_field = db.drift_near_field;  // mean forces: no phase
   r.hydrostatic_stiffness = Eigen::MatrixXd::Zero(n, n);
   r.mass = Eigen::MatrixXd::Zero(n, n);
   for (std::size_t b = 0; b < nb; ++b) {

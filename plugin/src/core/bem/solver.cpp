@@ -604,6 +604,21 @@ Eigen::Vector2d BemSolver::farFieldDrift(const FrequencyResult& r, std::size_t h
 std::vector<Eigen::Vector2d> BemSolver::farFieldDrift(const FrequencyResult& r, const std::vector<CVec6>& xi) const {
   const std::size_t n = panels_.count(), nh = r.headings.size();
   if (xi.size() != nh) throw Error("bem: farFieldDrift: one motion vector per heading is needed");
+  Eigen::MatrixXcd phi(n, nh), vn(n, nh);
+  for (std::size_t h = 0; h < nh; ++h) {
+    const CVec6 u = Complex(0.0, -r.omega) * xi[h];
+    phi.col(h) = r.diffraction_potential.col(Eigen::Index(h)) + r.radiation_potential * u;
+    vn.col(h) = -incidentNormalVelocity(r.omega, r.headings[h]) + normals6_.cast<Complex>() * u;
+  }
+  return farFieldDrift(r, phi, vn);
+}
+
+std::vector<Eigen::Vector2d> BemSolver::farFieldDrift(const FrequencyResult& r, const Eigen::MatrixXcd& phi,
+                                                      const Eigen::MatrixXcd& vn) const {
+  const std::size_t n = panels_.count(), nh = r.headings.size();
+  if (std::size_t(phi.rows()) != n || std::size_t(vn.rows()) != n || std::size_t(phi.cols()) != nh ||
+      std::size_t(vn.cols()) != nh)
+    throw Error("bem: farFieldDrift: the disturbance must be N x headings");
   const double w = r.omega, k = r.wavenumber, rho = options_.density, g = options_.gravity;
   const OutgoingWaveProfile profile = outgoingWaveProfile(w * w / g, k, options_.depth);
   // Trapezoid rule on the periodic integrand (spectrally accurate), 360 directions, plus the
@@ -628,12 +643,6 @@ std::vector<Eigen::Vector2d> BemSolver::farFieldDrift(const FrequencyResult& r, 
       E(t, i) = Z[i].first * ph;
       dE(t, i) = ph * Complex(Z[i].second * nn.z(), -k * Z[i].first * (nn.x() * c + nn.y() * sn));
     }
-  }
-  Eigen::MatrixXcd phi(n, nh), vn(n, nh);
-  for (std::size_t h = 0; h < nh; ++h) {
-    const CVec6 u = Complex(0.0, -w) * xi[h];
-    phi.col(h) = r.diffraction_potential.col(Eigen::Index(h)) + r.radiation_potential * u;
-    vn.col(h) = -incidentNormalVelocity(w, r.headings[h]) + normals6_.cast<Complex>() * u;
   }
   const Eigen::MatrixXcd H = E * vn - dE * phi;  // nt x nh
   std::vector<Eigen::Vector2d> out(nh);

@@ -99,6 +99,15 @@ void writeSimulationParameters(h5::File& f, double rho, double g, double depth, 
   f.writeDoubles("/simulation_parameters/wave_dir", {nh}, deg.data(), "Wave direction", "deg");
 }
 
+// Body b's six entries (from 6 b) of each [h][w] 6B-long vector of a multi-body table.
+template <typename Six, typename Table>
+std::vector<std::vector<Six>> bodyRows(const Table& t, Eigen::Index from) {
+  std::vector<std::vector<Six>> out(t.size());
+  for (std::size_t h = 0; h < t.size(); ++h)
+    for (const auto& v : t[h]) out[h].push_back(v.template segment<6>(from));
+  return out;
+}
+
 struct BodyBlock {
   std::size_t rows = 6;  // dof of body1
   std::size_t cols = 6;  // all dofs in the file (6 x bodies)
@@ -448,6 +457,22 @@ MultiBodyDatabase readBemioInProcess(const std::string& path) {
       db.added_mass_zero = readRows(f, "/bullet_hydro/added_mass_zero", six, 1.0);
     }
     place(db.rao, readComplex(f, "/bullet_hydro/rao", nh, nf, 1.0, false), 0);
+  } else {
+    // Several bodies (saveMultiBodyBemio): body K's rows of A(0) and its RAOs, SI, exp(-i w t).
+    BodyBlock rows;
+    rows.cols = 6 * B;
+    bool every_zero = true;
+    for (std::size_t b = 0; b < B; ++b) every_zero &= f.exists("/bullet_hydro/body" + std::to_string(b + 1) + "/added_mass_zero");
+    if (every_zero) {
+      db.has_added_mass_zero = true;
+      db.added_mass_zero = Eigen::MatrixXd::Zero(n, n);
+    }
+    for (std::size_t b = 0; b < B; ++b) {
+      const std::string ext = "/bullet_hydro/body" + std::to_string(b + 1);
+      if (every_zero)
+        db.added_mass_zero.middleRows(static_cast<Eigen::Index>(6 * b), 6) = readRows(f, ext + "/added_mass_zero", rows, 1.0);
+      place(db.rao, readComplex(f, ext + "/rao", nh, nf, 1.0, false), b);
+    }
   }
   db.validate();
   return db;
@@ -480,6 +505,23 @@ void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) {
   const double six = 6.0;
   f.writeString("/bullet_hydro/time_convention", "exp(-i omega t)");
   f.writeDoubles("/bullet_hydro/heading_rad", {nh}, db.heading.data(), "Wave headings", "rad");
+  // The kernels of every block on one time grid, and A(inf) by Ogilvie's relation per block when
+  // the database has none (WEC-Sim requires inf_freq; flagged as for one body).
+  std::vector<std::vector<RetardationKernel>> kernels;
+  Eigen::MatrixXd estimated_inf;
+  if (nf >= 2) kernels = computeCoupledRetardationKernels(db.omega, db.damping);
+  if (!db.has_added_mass_inf && !kernels.empty()) {
+    estimated_inf = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(n), static_cast<Eigen::Index>(n));
+    for (std::size_t a = 0; a < B; ++a)
+      for (std::size_t b = 0; b < B; ++b) {
+        std::vector<Mat6> A;
+        for (const auto& m : db.added_mass) A.push_back(m.block<6, 6>(static_cast<Eigen::Index>(6 * a), static_cast<Eigen::Index>(6 * b)));
+        estimated_inf.block<6, 6>(static_cast<Eigen::Index>(6 * a), static_cast<Eigen::Index>(6 * b)) =
+            estimateAddedMassInf(db.omega, A, kernels[a][b]).value;
+      }
+    const double one = 1.0;
+    f.writeDoubles("/bullet_hydro/added_mass_inf_estimated", {1}, &one);
+  }
   for (std::size_t b = 0; b < B; ++b) {
     const auto& body = db.bodies[b];
     const std::string k = "/body" + std::to_string(b + 1), hc = k + "/hydro_coeffs";
@@ -505,29 +547,73 @@ void saveMultiBodyBemio(const MultiBodyDatabase& db, const std::string& path) {
     };
     std::vector<double> rw(nf);
     for (std::size_t w = 0; w < nf; ++w) rw[w] = rho * db.omega[w];
+    const std::vector<double> ones(nf, 1.0);
     f.writeDoubles(hc + "/added_mass/all", {6, n, nf}, rows(db.added_mass, std::vector<double>(nf, rho)).data(),
                    "Added mass (normalized by rho)", "kg");
+    writeExact(f, hc + "/added_mass/all", {6, n, nf}, rows(db.added_mass, ones));
     f.writeDoubles(hc + "/radiation_damping/all", {6, n, nf}, rows(db.damping, rw).data(),
                    "Radiation damping (normalized by rho*w)", "N-s/m");
-    if (db.has_added_mass_inf)
-      f.writeDoubles(hc + "/added_mass/inf_freq", {6, n}, rows({db.added_mass_inf}, {rho}).data(),
-                     "Infinite frequency added mass (normalized by rho)", "kg");
+    writeExact(f, hc + "/radiation_damping/all", {6, n, nf}, rows(db.damping, ones));
+    // The impulse response functions K_ab of body b's rows, [6][6B][Nt] / rho, as WEC-Sim's
+    // radiationIRF.m keeps them for several bodies (its ra_K rows of the body).
+    if (!kernels.empty()) {
+      const std::size_t nt = kernels[b][0].samples.size();
+      std::vector<double> kv(6 * n * nt), t(nt);
+      for (std::size_t q = 0; q < nt; ++q) t[q] = kernels[b][0].dt * double(q);
+      for (std::size_t c = 0; c < B; ++c)
+        for (std::size_t q = 0; q < nt && q < kernels[b][c].samples.size(); ++q)
+          for (int i = 0; i < 6; ++i)
+            for (int j = 0; j < 6; ++j) kv[(std::size_t(i) * n + 6 * c + std::size_t(j)) * nt + q] = kernels[b][c].samples[q](i, j) / rho;
+      const std::string irf = hc + "/radiation_damping/impulse_response_fun";
+      f.writeDoubles(irf + "/K", {6, n, nt}, kv.data(), "Impulse response function (normalized by rho)", "");
+      f.writeDoubles(irf + "/t", {nt}, t.data(), "Time vector for the impulse response function", "s");
+      f.writeDoubles(irf + "/w", {nf}, db.omega.data(), "Frequencies used to compute the impulse response function",
+                     "rad/s");
+    }
+    if (db.has_added_mass_inf || !kernels.empty()) {
+      const Eigen::MatrixXd& a_inf = db.has_added_mass_inf ? db.added_mass_inf : estimated_inf;
+      f.writeDoubles(hc + "/added_mass/inf_freq", {6, n}, rows({a_inf}, {rho}).data(),
+                     db.has_added_mass_inf ? "Infinite frequency added mass (normalized by rho)"
+                                           : "Infinite frequency added mass (normalized by rho), estimated by "
+                                             "bullet-hydro from A(w) and the retardation kernel (Ogilvie 1964)",
+                     "kg");
+      writeExact(f, hc + "/added_mass/inf_freq", {6, n}, rows({a_inf}, {1.0}));
+    }
     f.writeDoubles(hc + "/linear_restoring_stiffness", {6, 6}, packMat6(body.hydrostatic_stiffness, rho * g).data(),
                    "Hydrostatic stiffness matrix (normalized by rho*g)", "N/m");
+    writeExact(f, hc + "/linear_restoring_stiffness", {6, 6}, packMat6(body.hydrostatic_stiffness, 1.0));
     auto part = [&](const std::vector<std::vector<Eigen::VectorXcd>>& t, const std::string& group, const std::string& what) {
       if (t.empty()) return;
-      std::vector<std::vector<CVec6>> mine(nh, std::vector<CVec6>(nf));
-      for (std::size_t h = 0; h < nh; ++h)
-        for (std::size_t w = 0; w < nf; ++w) mine[h][w] = t[h][w].segment<6>(o);
-      writeComplex(f, group, mine, nh, nf, rho * g, what);
+      writeComplex(f, group, bodyRows<CVec6>(t, o), nh, nf, rho * g, what);
     };
     part(db.excitation, hc + "/excitation", "excitation force");
     part(db.froude_krylov, hc + "/excitation/froude-krylov", "Froude-Krylov force");
     part(db.diffraction, hc + "/excitation/scattering", "scattering force");
+    // Mean drift per body (its own hull's near field; far and middle field where a file had them).
+    auto drift = [&](const std::vector<std::vector<Eigen::VectorXd>>& t, const std::string& method, const std::string& what) {
+      if (t.empty()) return;
+      const auto mine = bodyRows<Vec6>(t, o);
+      const std::string ds = hc + "/mean_drift/" + method + "/val";
+      auto real = [](double v) { return v; };
+      f.writeDoubles(ds, {6, nh, nf}, packTable(mine, nh, nf, rho * g, real).data(), "Value of mean drift force (" + what + ")");
+      writeExact(f, ds, {6, nh, nf}, packTable(mine, nh, nf, 1.0, real));
+    };
+    drift(db.drift_far_field, "momentum_conservation", "momentum conservation");
+    drift(db.drift_near_field, "pressure_integration", "pressure integration");
+    drift(db.drift_middle_field, "control_surface", "control surface");
     const std::string ext = "/bullet_hydro" + k;
     f.writeDoubles(ext + "/reference_point", {3}, body.reference_point.data(), "Reference point", "m");
     if (!body.mass_matrix.isZero(0.0))
       f.writeDoubles(ext + "/mass_matrix", {6, 6}, packMat6(body.mass_matrix, 1.0).data(), "Mass matrix", "kg");
+    if (db.has_added_mass_zero)
+      f.writeDoubles(ext + "/added_mass_zero", {6, n}, rows({db.added_mass_zero}, {1.0}).data(), "Zero-frequency added mass", "kg");
+    if (!db.rao.empty()) {
+      const auto mine = bodyRows<CVec6>(db.rao, o);
+      f.writeDoubles(ext + "/rao/re", {6, nh, nf}, packTable(mine, nh, nf, 1.0, [](const Complex& c) { return c.real(); }).data(),
+                     "RAO, real part");
+      f.writeDoubles(ext + "/rao/im", {6, nh, nf}, packTable(mine, nh, nf, 1.0, [](const Complex& c) { return c.imag(); }).data(),
+                     "RAO, imaginary part");
+    }
   }
 }
 

@@ -178,4 +178,30 @@ AddedMassInfEstimate estimateAddedMassInf(const std::vector<double>& omega, cons
   return r;
 }
 
+std::vector<std::vector<RetardationKernel>> computeCoupledRetardationKernels(const std::vector<double>& omega,
+                                                                             const std::vector<Eigen::MatrixXd>& damping,
+                                                                             const KernelOptions& options) {
+  const std::size_t n = damping.empty() ? 0 : std::size_t(damping.front().rows()) / 6;
+  auto block = [&](std::size_t a, std::size_t b) {
+    std::vector<Mat6> out;
+    for (const auto& d : damping) out.push_back(d.block<6, 6>(Eigen::Index(6 * a), Eigen::Index(6 * b)));
+    return out;
+  };
+  KernelOptions grid = options;
+  if (grid.time_step <= 0.0 || grid.duration <= 0.0) {
+    double dt = 1e300, duration = 0.0;
+    for (std::size_t a = 0; a < n; ++a) {
+      const RetardationKernel k = computeRetardationKernel(omega, block(a, a), options);
+      dt = std::min(dt, k.dt);
+      duration = std::max(duration, k.duration());
+    }
+    if (grid.time_step <= 0.0) grid.time_step = dt;
+    if (grid.duration <= 0.0) grid.duration = duration;
+  }
+  std::vector<std::vector<RetardationKernel>> kernels(n);
+  for (std::size_t a = 0; a < n; ++a)
+    for (std::size_t b = 0; b < n; ++b) kernels[a].push_back(computeRetardationKernel(omega, block(a, b), grid));
+  return kernels;
+}
+
 }  // namespace bhydro
