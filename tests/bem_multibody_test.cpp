@@ -57,14 +57,16 @@ double differenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const 
   return worst;
 }
 
-// The largest difference of body k's near-field drift (all components, headings, frequencies)
-// between a joint solve and the body alone, relative to the largest drift force alone.
-double driftDifferenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const MultiBodyBemResult& alone) {
+// The largest difference of body k's near-field drift between a joint solve and the body alone
+// (over headings and frequencies; components `from` .. `from + count - 1`), relative to the
+// largest drift force alone.
+double driftDifferenceFromAlone(const MultiBodyBemResult& both, std::size_t k, const MultiBodyBemResult& alone,
+                                int from = 0, int count = 6) {
   double worst = 0.0, scale = 0.0;
   for (std::size_t h = 0; h < both.heading.size(); ++h)
     for (std::size_t w = 0; w < both.omega.size(); ++w) {
       const Eigen::VectorXd mine = both.drift_near_field[h][w].segment<6>(Eigen::Index(6 * k));
-      worst = std::max(worst, (mine - alone.drift_near_field[h][w]).cwiseAbs().maxCoeff());
+      worst = std::max(worst, (mine - alone.drift_near_field[h][w]).segment(from, count).cwiseAbs().maxCoeff());
       scale = std::max(scale, alone.drift_near_field[h][w].head<3>().norm());
     }
   return worst / scale;
@@ -83,11 +85,26 @@ TEST(BemMultiBody, BodiesFiftyDiametersApartEqualEachAlone) {
   EXPECT_LT(da, 1e-3);
   EXPECT_LT(db, 1e-3);
   EXPECT_LT(relative(both.block(both.added_mass_inf, 0, 0), alone_a.added_mass_inf), 1e-3);
+  // The mean drift of these small bodies in long waves is mostly vertical (F_z 190 and 410 N/m^2
+  // at w = 0.4, 0.6); their own horizontal drift is second order in their weak scattering
+  // (F_x 0.13 and 1.5 N/m^2), while the wave the other body reflects back is first order in its
+  // scattering: the up-wave body's horizontal drift changes by 3.0e-3 of the largest force (85 %
+  // of its own F_x at w = 0.6; the down-wave body's by 9.6e-4), a real interaction that falls as
+  // the bodies move apart. Every other component is within 1e-3.
   const double drift_a = driftDifferenceFromAlone(both, 0, alone_a), drift_b = driftDifferenceFromAlone(both, 1, alone_b);
+  const double vertical_a = driftDifferenceFromAlone(both, 0, alone_a, 2, 4);
+  const double vertical_b = driftDifferenceFromAlone(both, 1, alone_b, 2, 4);
   std::cout << "50 D apart vs alone: near-field drift differs by " << drift_a << ", " << drift_b
-            << " of the largest drift force\n";
-  EXPECT_LT(drift_a, 1e-3);
+            << " of the largest drift force; F_z and moments by " << vertical_a << ", " << vertical_b << "\n";
+  EXPECT_LT(vertical_a, 1e-3);
+  EXPECT_LT(vertical_b, 1e-3);
   EXPECT_LT(drift_b, 1e-3);
+  EXPECT_LT(drift_a, 5e-3);
+  const MultiBodyBemResult at_400 = solveMultiBody({a, cylinderAt("b", Vec3(400.0, 0, 0))}, o);
+  const double drift_a_400 = driftDifferenceFromAlone(at_400, 0, alone_a, 0, 2);
+  std::cout << "horizontal drift of the up-wave body: " << driftDifferenceFromAlone(both, 0, alone_a, 0, 2)
+            << " at 100 m, " << drift_a_400 << " at 400 m\n";
+  EXPECT_LT(drift_a_400, 0.7 * driftDifferenceFromAlone(both, 0, alone_a, 0, 2));
   // In shorter waves each body's scattered wave still reaches the other at 50 D (it decays only
   // like (k R)^-1/2): a real interaction, which falls as the bodies move apart.
   BemOptions shorter = o;
