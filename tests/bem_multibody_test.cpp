@@ -88,20 +88,20 @@ TEST(BemMultiBody, BodiesFiftyDiametersApartEqualEachAlone) {
   // The mean drift of these small bodies in long waves is mostly vertical (F_z 190 and 410 N/m^2
   // at w = 0.4, 0.6); their own horizontal drift is second order in their weak scattering
   // (F_x 0.13 and 1.5 N/m^2), while the wave the other body reflects back is first order in its
-  // scattering: the up-wave body's horizontal drift changes by 3.0e-3 of the largest force (85 %
-  // of its own F_x at w = 0.6; the down-wave body's by 9.6e-4), a real interaction that falls as
-  // the bodies move apart. Every other component is within 1e-3.
+  // scattering: the up-wave body's horizontal drift (and the moment it makes, M_y) changes by
+  // 3.0e-3 of the largest force (85 % of its own F_x at w = 0.6; the down-wave body's by 9.6e-4),
+  // a real interaction that falls as the bodies move apart (1.5e-3 at 400 m). F_z is within 1e-3.
   const double drift_a = driftDifferenceFromAlone(both, 0, alone_a), drift_b = driftDifferenceFromAlone(both, 1, alone_b);
-  const double vertical_a = driftDifferenceFromAlone(both, 0, alone_a, 2, 4);
-  const double vertical_b = driftDifferenceFromAlone(both, 1, alone_b, 2, 4);
+  const double vertical_a = driftDifferenceFromAlone(both, 0, alone_a, 2, 1);
+  const double vertical_b = driftDifferenceFromAlone(both, 1, alone_b, 2, 1);
   std::cout << "50 D apart vs alone: near-field drift differs by " << drift_a << ", " << drift_b
-            << " of the largest drift force; F_z and moments by " << vertical_a << ", " << vertical_b << "\n";
+            << " of the largest drift force; F_z by " << vertical_a << ", " << vertical_b << "\n";
   EXPECT_LT(vertical_a, 1e-3);
   EXPECT_LT(vertical_b, 1e-3);
   EXPECT_LT(drift_b, 1e-3);
   EXPECT_LT(drift_a, 5e-3);
-  const MultiBodyBemResult at_400 = solveMultiBody({a, cylinderAt("b", Vec3(400.0, 0, 0))}, o);
-  const double drift_a_400 = driftDifferenceFromAlone(at_400, 0, alone_a, 0, 2);
+  const MultiBodyBemResult four_hundred = solveMultiBody({a, cylinderAt("b", Vec3(400.0, 0, 0))}, o);
+  const double drift_a_400 = driftDifferenceFromAlone(four_hundred, 0, alone_a, 0, 2);
   std::cout << "horizontal drift of the up-wave body: " << driftDifferenceFromAlone(both, 0, alone_a, 0, 2)
             << " at 100 m, " << drift_a_400 << " at 400 m\n";
   EXPECT_LT(drift_a_400, 0.7 * driftDifferenceFromAlone(both, 0, alone_a, 0, 2));

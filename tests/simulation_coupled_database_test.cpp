@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -132,6 +133,11 @@ TEST(SimulationCoupledDatabase, BodiesAtTheirOwnPositionsReadAFileInWorldCoordin
   for (int i = 0; i < 300; ++i) {
     api.step();
     from_file.step();
+    if (std::getenv("DBG") && (i == 0 || i == 50 || i == 299))
+      for (std::size_t k = 0; k < 2; ++k) {
+        for (const auto& [n, w] : api.hydro().bodies()[k]->lastWrenches()) std::cout << "DBG " << i << " api " << k << " " << n << " " << w.force.transpose() << "\n";
+        for (const auto& [n, w] : from_file.hydro().bodies()[k]->lastWrenches()) std::cout << "DBG " << i << " file " << k << " " << n << " " << w.force.transpose() << "\n";
+      }
   }
   for (std::size_t k = 0; k < 2; ++k) {
     const Vec3 a = api.hydro().bodies()[k]->state().pose.position, f = from_file.hydro().bodies()[k]->state().pose.position;

@@ -431,6 +431,9 @@ void addCoupledGroup(HydroWorld& world, const SceneDef& scene, const std::string
              "`bhydro bem SCENE.json` writes them)";
         throw Error(s.str());
       }
+      // The same point to rounding (a CG the solve took from Bullet's pose): the file's own, so
+      // that the blocks are not moved by round-off.
+      if ((p - cgs[k]).norm() <= 1e-12 * std::max(1.0, p.norm())) cgs[k] = p;
     }
   try {
     moveReferencePoints(group, cgs);
