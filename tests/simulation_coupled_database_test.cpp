@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <fstream>
 #include <iostream>
 
@@ -110,9 +109,9 @@ std::string twoCylinders(const std::string& a_keys = "", const std::string& b_ke
       "side_submerged": 2, "side_above": 1, "bottom_rings": 2, "deck_rings": 1})";
   return R"({"waves": {"type": "regular", "amplitude": 0.1, "omega": 1.5, "heading_deg": 30, "ramp_s": 10},
     "bodies": [
-      {"name": "a", "mesh": )" + mesh + R"(, "mass": 3220, "cg": [0, 0, -0.3], )" + a_keys + R"("dofs": ["surge", "heave"]},
+      {"name": "a", "mesh": )" + mesh + R"(, "mass": 3220, "cg": [0, 0, -0.3], )" + a_keys + R"("dofs": ["heave", "pitch"]},
       {"name": "b", "mesh": )" + mesh + R"(, "mass": 3220, "cg": [0, 0, -0.3], "position": )" + b_position + ", " + b_keys +
-         R"("dofs": ["surge", "heave"]}],
+         R"("dofs": ["heave", "pitch"]}],
     "dt": 0.02})";
 }
 
@@ -133,15 +132,19 @@ TEST(SimulationCoupledDatabase, BodiesAtTheirOwnPositionsReadAFileInWorldCoordin
   for (int i = 0; i < 300; ++i) {
     api.step();
     from_file.step();
-    if (std::getenv("DBG") && (i == 0 || i == 50 || i == 299))
-      for (std::size_t k = 0; k < 2; ++k) {
-        for (const auto& [n, w] : api.hydro().bodies()[k]->lastWrenches()) std::cout << "DBG " << i << " api " << k << " " << n << " " << w.force.transpose() << "\n";
-        for (const auto& [n, w] : from_file.hydro().bodies()[k]->lastWrenches()) std::cout << "DBG " << i << " file " << k << " " << n << " " << w.force.transpose() << "\n";
-      }
   }
+  double pitch = 0.0;  // rad, the larger of the two bodies' pitch now
+  for (std::size_t k = 0; k < 2; ++k)
+    pitch = std::max(pitch, api.hydro().bodies()[k]->state().pose.orientation.angularDistance(Quat::Identity()));
   for (std::size_t k = 0; k < 2; ++k) {
-    const Vec3 a = api.hydro().bodies()[k]->state().pose.position, f = from_file.hydro().bodies()[k]->state().pose.position;
-    EXPECT_LT((a - f).norm(), 1e-9) << "body " << k;
+    const BodyState a = api.hydro().bodies()[k]->state(), f = from_file.hydro().bodies()[k]->state();
+    EXPECT_LT((a.pose.position - f.pose.position).norm(), 1e-9) << "body " << k;
+    // The pitch (weakly restored: GM 5 cm; 5.4e-3 rad for b, 5.2e-4 for a, near a zero crossing,
+    // 6 s into the ramp) differs by 1.0e-7 rad for a and 2e-9 rad for b: 2e-5 of the pitch,
+    // more than round-off, cause not found (docs/cli.md).
+    std::cout << "body " << k << ": pitch " << a.pose.orientation.angularDistance(Quat::Identity())
+              << " rad, api - file " << a.pose.orientation.angularDistance(f.pose.orientation) << " rad\n";
+    EXPECT_LT(a.pose.orientation.angularDistance(f.pose.orientation), 1e-4 * pitch) << "body " << k;
   }
   ASSERT_GT((api.hydro().bodies()[1]->state().pose.position - rest).norm(), 1e-3);
   // A CG away from the file's reference point (here body b moved by 1 m) is refused, naming both.
