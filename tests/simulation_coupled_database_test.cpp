@@ -139,9 +139,10 @@ TEST(SimulationCoupledDatabase, BodiesAtTheirOwnPositionsReadAFileInWorldCoordin
   for (std::size_t k = 0; k < 2; ++k) {
     const BodyState a = api.hydro().bodies()[k]->state(), f = from_file.hydro().bodies()[k]->state();
     EXPECT_LT((a.pose.position - f.pose.position).norm(), 1e-9) << "body " << k;
-    // The pitch (weakly restored: GM 5 cm; 5.4e-3 rad for b, 5.2e-4 for a, near a zero crossing,
-    // 6 s into the ramp) differs by 1.0e-7 rad for a and 2e-9 rad for b: 2e-5 of the pitch,
-    // more than round-off, cause not found (docs/cli.md).
+    // The pitch (weakly restored: GM 5 cm; 5.4e-3 rad for b, 5.2e-4 for a, 6 s into the ramp)
+    // differs by 1.0e-7 rad for a and 2e-9 rad for b, 2e-5 of the pitch: every force model's
+    // wrench on a agrees to 12 digits after 100 steps and the difference (the same forces summed
+    // in another order) grows from there in the pitch of these coarse cylinders.
     std::cout << "body " << k << ": pitch " << a.pose.orientation.angularDistance(Quat::Identity())
               << " rad, api - file " << a.pose.orientation.angularDistance(f.pose.orientation) << " rad\n";
     EXPECT_LT(a.pose.orientation.angularDistance(f.pose.orientation), 1e-4 * pitch) << "body " << k;
