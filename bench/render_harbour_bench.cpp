@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <ctime>
+#include <map>
 #include <memory>
+#include <string>
 
 #include "bhydro_render/camera.h"
 #include "bhydro_render/overlay.h"
@@ -25,7 +27,7 @@ struct Harbour {
   std::shared_ptr<const render::SceneLook> look;
   render::Frame frame() const { return render::captureFrame(*sim, look); }
   explicit Harbour(int w, int h, int samples, render::RenderQuality quality = render::RenderQuality::kHigh,
-                   bool shadows = true, bool splashes = true, bool foam = true) {
+                   bool shadows = true, bool splashes = true, bool foam = true, bool time_passes = false) {
     const SceneDef scene = demos::loadDemoScene(*demos::findDemo("harbour"));
     sim = std::make_unique<Simulation>(scene);
     for (int i = 0; i < 300; ++i) sim->step();  // waves ramped up, boat under way
@@ -37,6 +39,7 @@ struct Harbour {
     s.shadows = shadows;
     s.splashes = splashes;
     s.foam = foam;
+    s.time_passes = time_passes;
     s.sun_elevation_deg = scene.render.sun_elevation_deg;
     s.sun_azimuth_deg = scene.render.sun_azimuth_deg;
     look = render::captureLook(*sim);
@@ -51,6 +54,12 @@ struct Harbour {
 // whatever else the machine is running; on two idle cores the frame rate can approach
 // 2000 / cpu_ms_per_frame.
 double processCpuSeconds() { return double(std::clock()) / CLOCKS_PER_SEC; }
+// CPU time of the calling (main) thread: the rest of the process's is llvmpipe's threads'.
+double threadCpuSeconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) + 1e-9 * double(ts.tv_nsec);
+}
 
 void BM_HarbourDrawOnly(benchmark::State& state) {
   Harbour h(int(state.range(0)), int(state.range(1)), int(state.range(2)));
@@ -65,19 +74,31 @@ BENCHMARK(BM_HarbourDrawOnly)->Args({1280, 720, 4})->Args({1280, 720, 0})->Args(
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The frame loop: the physics steps of one frame at 30 fps, the camera, the drawing, the overlay.
+// Counters: fps (wall), cpu_ms_per_frame (the process), main_cpu_ms (the main thread: physics,
+// sea grid, foam, read-back conversion; the rest is llvmpipe's threads), physics_cpu_ms; with
+// RenderSettings::time_passes, each pass's CPU ms (pass names as in scene_renderer.cpp).
 void runFrameLoop(benchmark::State& state, Harbour& h) {
   const double frame_dt = 1.0 / 30.0;
   const int steps = int(std::lround(frame_dt / h.sim->scene().dt));
-  const double c0 = processCpuSeconds();
+  const double c0 = processCpuSeconds(), m0 = threadCpuSeconds();
+  double physics = 0.0;
+  std::map<std::string, double> pass_cpu;
   for (auto _ : state) {
+    const double p0 = threadCpuSeconds();
     for (int i = 0; i < steps; ++i) h.sim->step();
+    physics += threadCpuSeconds() - p0;
     const render::Frame frame = h.frame();
     render::Image im = h.renderer->render(frame, h.rig->update(frame, frame_dt));
     render::drawText(im, 10, 10, "t", {255, 255, 255});
     benchmark::DoNotOptimize(im.rgb.data());
+    for (const render::PassTime& p : h.renderer->passTimes()) pass_cpu[p.name] += p.cpu_ms;
   }
-  state.counters["fps"] = benchmark::Counter(double(state.iterations()), benchmark::Counter::kIsRate);
-  state.counters["cpu_ms_per_frame"] = 1000.0 * (processCpuSeconds() - c0) / double(state.iterations());
+  const double n = double(state.iterations());
+  state.counters["fps"] = benchmark::Counter(n, benchmark::Counter::kIsRate);
+  state.counters["cpu_ms_per_frame"] = 1000.0 * (processCpuSeconds() - c0) / n;
+  state.counters["main_cpu_ms"] = 1000.0 * (threadCpuSeconds() - m0) / n;
+  state.counters["physics_cpu_ms"] = 1000.0 * physics / n;
+  for (const auto& [name, ms] : pass_cpu) state.counters[name] = ms / n;
 }
 
 void BM_HarbourFrameLoop(benchmark::State& state) {
@@ -102,6 +123,19 @@ BENCHMARK(BM_HarbourLook)
     ->Args({2, 1, 0, 1, 4})   // high without splashes
     ->Args({2, 1, 1, 0, 4})   // high without crest foam
     ->Args({2, 1, 1, 1, 4})   // high: everything (the default)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// Where a frame goes: the frame loop with a glFinish() after each pass (RenderSettings::
+// time_passes), each pass's CPU ms of the whole process (main thread + llvmpipe threads) as a
+// counter. The glFinish()es cost parallelism, so the sum is a little above BM_HarbourLook's.
+void BM_HarbourPasses(benchmark::State& state) {
+  Harbour h(1280, 720, int(state.range(1)), render::RenderQuality(state.range(0)), true, true, true, true);
+  runFrameLoop(state, h);
+}
+BENCHMARK(BM_HarbourPasses)
+    ->Args({2, 4})  // high, 4x (the default)
+    ->Args({2, 0})  // high, no multisampling
+    ->Args({0, 0})  // low (no multisampling)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What the frame description costs: captureFrame() per frame (body states, moorings, holes),

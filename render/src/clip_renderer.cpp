@@ -91,7 +91,7 @@ ClipReport renderFrames(FrameSource& source, const RenderDef& scene_look, double
     if (look.pressure_view) drawPressureLegend(image, renderer.lastPressureScale());
     if (o.on_frame) o.on_frame(image, report.frames);
     if (still) writePng(image, o.out);
-    else video->write(image);
+    else video->write(std::move(image));
     ++report.frames;
     report.encode_s += since(t0);
     bar.update(still ? k + 1 : report.frames);

@@ -1,7 +1,9 @@
 #include "bhydro_render/scene_renderer.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "bhydro/error.h"
 #include "gl_api.h"
@@ -20,11 +22,6 @@ namespace {
 float srgbToLinear(float c) { return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f); }
 Eigen::Vector3f linear(const std::array<float, 3>& c) {
   return Eigen::Vector3f(srgbToLinear(c[0]), srgbToLinear(c[1]), srgbToLinear(c[2]));
-}
-// The shaders' tone curve (toDisplay in shaders.cpp), for the clear colour.
-float toneCurve(float c) {
-  const float x = 0.8f * c;
-  return std::clamp((x * (2.51f * x + 0.03f)) / (x * (2.43f * x + 0.59f) + 0.14f), 0.0f, 1.0f);
 }
 
 // Size of a sea-surface grid cell on the screen: small enough for the wave shapes and the
@@ -112,6 +109,38 @@ void appendRibbon(TriangleMesh& r, const Vec3& a, const Vec3& b, const Camera& c
   r.triangles.push_back({k, k + 2, k + 3});
 }
 
+// RenderSettings::time_passes: each pass ends with glFinish(), so that its wall and CPU time
+// (the whole process's: the main thread and llvmpipe's threads) are its own.
+class PassClock {
+ public:
+  explicit PassClock(bool on) : on_(on) {}
+  void start() {
+    if (!on_) return;
+    passes_.clear();
+    glFinish();
+    reset();
+  }
+  void mark(const char* name) {
+    if (!on_) return;
+    glFinish();
+    const double wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - wall0_).count();
+    const double cpu = 1000.0 * double(std::clock() - cpu0_) / CLOCKS_PER_SEC;
+    passes_.push_back({name, wall, cpu});
+    reset();
+  }
+  const std::vector<PassTime>& passes() const { return passes_; }
+
+ private:
+  void reset() {
+    wall0_ = std::chrono::steady_clock::now();
+    cpu0_ = std::clock();
+  }
+  bool on_;
+  std::vector<PassTime> passes_;
+  std::chrono::steady_clock::time_point wall0_;
+  std::clock_t cpu0_ = 0;
+};
+
 }  // namespace
 
 RenderQuality parseRenderQuality(const std::string& text, const std::string& what) {
@@ -134,9 +163,8 @@ Rgb pressureColor(double f) {
 struct SceneRenderer::Impl {
   std::shared_ptr<const SceneLook> look;
   std::unique_ptr<RenderContext> context;
-  GLuint sky = 0, water = 0, solid = 0, spray = 0;
+  GLuint sky = 0, water = 0, solid = 0, spray = 0, depth_only = 0;
   GLuint spray_vao = 0, spray_vbo = 0;
-  GLuint depth_fbo = 0, depth_texture = 0;  // the solids' depth, read by the water (kHigh)
   std::unique_ptr<ShadowMap> shadow;
   FoamField foam;
   SplashEmitter splashes;
@@ -144,7 +172,13 @@ struct SceneRenderer::Impl {
   std::vector<float> spray_data;
   double last_time = -1.0;
   bool detail = true, crest_foam = true, scene_depth = true, splash_on = true;
-  GLuint msaa_fbo = 0, msaa_color = 0, msaa_depth = 0, resolve_fbo = 0, resolve_color = 0;
+  // The solids, multisampled (textures read sample by sample by the water and the sky), and
+  // the picture they compose at one sample a pixel, with its own depth (the water's).
+  GLuint solid_fbo = 0, solid_color = 0, solid_depth = 0, picture_fbo = 0, picture_color = 0, picture_depth = 0;
+  GLenum solid_target = GL_TEXTURE_2D;
+  // The flat sea bed shaded by the water instead of drawn (a level plane under calm water).
+  int bed = -1;
+  double bed_z = 0.0;
   GLuint empty_vao = 0;
   GLuint ocean_vao = 0, ocean_vbo = 0, ocean_ibo = 0;
   int samples = 0;
@@ -156,21 +190,23 @@ struct SceneRenderer::Impl {
   TriangleMesh waterline_mesh;
   double seabed_depth = 1e4;
   double pressure_scale = 0.0;
+  PassClock clock;
 
-  explicit Impl(std::shared_ptr<const SceneLook> l) : look(std::move(l)) {}
+  Impl(std::shared_ptr<const SceneLook> l, bool time_passes) : look(std::move(l)), clock(time_passes) {}
 };
 
 SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const RenderSettings& settings)
-    : impl_(std::make_unique<Impl>(std::move(scene_look))), settings_(settings) {
+    : impl_(std::make_unique<Impl>(std::move(scene_look), settings.time_passes)), settings_(settings) {
   if (!impl_->look) throw Error("SceneRenderer: no scene look");
   if (settings_.width < 16 || settings_.height < 16 || settings_.width > 8192 || settings_.height > 8192)
     throw Error("render size must be between 16 and 8192 pixels a side");
   auto& m = *impl_;
   m.context = createOffscreenContext();
-  m.sky = gl::buildProgram("sky", shaders::kSkyVertex, shaders::kSkyFragment);
-  m.water = gl::buildProgram("water", shaders::kWaterVertex, shaders::kWaterFragment);
-  m.solid = gl::buildProgram("solid", shaders::kSolidVertex, shaders::kSolidFragment);
-  m.spray = gl::buildProgram("spray", shaders::kSprayVertex, shaders::kSprayFragment);
+  GLint max_samples = 0, max_color_samples = 0, max_depth_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  glGetIntegerv(GL_MAX_COLOR_TEXTURE_SAMPLES, &max_color_samples);
+  glGetIntegerv(GL_MAX_DEPTH_TEXTURE_SAMPLES, &max_depth_samples);
+  m.samples = std::clamp(settings_.samples, 0, std::max(0, int(std::min({max_samples, max_color_samples, max_depth_samples}))));
   const RenderQuality q = settings_.quality;
   m.detail = q != RenderQuality::kLow;
   m.crest_foam = settings_.foam && q != RenderQuality::kLow;
@@ -179,47 +215,45 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
     m.shadow = std::make_unique<ShadowMap>(q == RenderQuality::kHigh ? 2048 : 1024);
   m.splash_on = settings_.splashes && q != RenderQuality::kLow;
 
-  GLint max_samples = 0;
-  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
-  m.samples = std::clamp(settings_.samples, 0, std::max(0, int(max_samples)));
   const int w = settings_.width, h = settings_.height;
-  glGenFramebuffers(1, &m.msaa_fbo);
-  glGenRenderbuffers(1, &m.msaa_color);
-  glGenRenderbuffers(1, &m.msaa_depth);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.msaa_color);
-  // sRGB colour buffers: blending and the multisample resolve in linear space, one encoding.
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, m.samples, GL_SRGB8_ALPHA8, w, h);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.msaa_depth);
-  glRenderbufferStorageMultisample(GL_RENDERBUFFER, m.samples, GL_DEPTH_COMPONENT24, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.msaa_color);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.msaa_depth);
+  // The solids: sRGB colour (blending and averaging in linear space, one encoding) and depth,
+  // m.samples a pixel (a plain texture without multisampling).
+  m.solid_target = m.samples > 0 ? GL_TEXTURE_2D_MULTISAMPLE : GL_TEXTURE_2D;
+  auto solid_texture = [&](GLenum format) {
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(m.solid_target, tex);
+    if (m.samples > 0) {
+      glTexImage2DMultisample(GL_TEXTURE_2D_MULTISAMPLE, m.samples, format, w, h, GL_TRUE);
+    } else {
+      const bool depth = format == GL_DEPTH_COMPONENT24;
+      glTexImage2D(GL_TEXTURE_2D, 0, format, w, h, 0, depth ? GL_DEPTH_COMPONENT : GL_RGBA,
+                   depth ? GL_UNSIGNED_INT : GL_UNSIGNED_BYTE, nullptr);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    }
+    return tex;
+  };
+  m.solid_color = solid_texture(GL_SRGB8_ALPHA8);
+  m.solid_depth = solid_texture(GL_DEPTH_COMPONENT24);
+  glGenFramebuffers(1, &m.solid_fbo);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.solid_fbo);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, m.solid_target, m.solid_color, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, m.solid_target, m.solid_depth, 0);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL: the multisampled framebuffer is incomplete");
-  glGenFramebuffers(1, &m.resolve_fbo);
-  glGenRenderbuffers(1, &m.resolve_color);
-  glBindRenderbuffer(GL_RENDERBUFFER, m.resolve_color);
+    throw Error("OpenGL: the solids' framebuffer is incomplete");
+  glGenFramebuffers(1, &m.picture_fbo);
+  glGenRenderbuffers(1, &m.picture_color);
+  glGenRenderbuffers(1, &m.picture_depth);
+  glBindRenderbuffer(GL_RENDERBUFFER, m.picture_color);
   glRenderbufferStorage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, w, h);
-  glBindFramebuffer(GL_FRAMEBUFFER, m.resolve_fbo);
-  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.resolve_color);
+  glBindRenderbuffer(GL_RENDERBUFFER, m.picture_depth);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
+  glBindFramebuffer(GL_FRAMEBUFFER, m.picture_fbo);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, m.picture_color);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, m.picture_depth);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-    throw Error("OpenGL: the resolve framebuffer is incomplete");
-  if (m.scene_depth) {
-    glGenTextures(1, &m.depth_texture);
-    glBindTexture(GL_TEXTURE_2D, m.depth_texture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, w, h, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    glGenFramebuffers(1, &m.depth_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, m.depth_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, m.depth_texture, 0);
-    glDrawBuffer(GL_NONE);
-    glReadBuffer(GL_NONE);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("OpenGL: the scene-depth framebuffer is incomplete");
-  }
+    throw Error("OpenGL: the picture framebuffer is incomplete");
   glGenVertexArrays(1, &m.spray_vao);
   glGenBuffers(1, &m.spray_vbo);
   glBindVertexArray(m.spray_vao);
@@ -277,6 +311,13 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
     for (const auto& v : mesh.vertices) top = std::max(top, s.pose.toWorld(v).z());
     m.static_top.push_back(top);
     if (s.plane && s.pose.position.z() < 0.0) m.seabed_depth = std::min(m.seabed_depth, -s.pose.position.z());
+    // A level plane under calm water, not too deep to be seen: the sea bed, which the water
+    // shades where its view ray meets it (half the screen not drawn as a solid).
+    const bool level = (s.pose.orientation * Vec3::UnitZ()).z() > 1.0 - 1e-9;
+    if (s.plane && level && top < 0.0 && top >= -kInvisibleDepth && (m.bed < 0 || top > m.bed_z)) {
+      m.bed = int(m.statics.size()) - 1;
+      m.bed_z = top;
+    }
   }
   const double depth = look.water_depth;
   if (std::isfinite(depth)) m.seabed_depth = std::min(m.seabed_depth, depth);
@@ -284,6 +325,19 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
   m.moorings.create();
   m.flood_water.create();
   m.holes.create();
+
+  shaders::ProgramOptions o;
+  o.samples = m.samples;
+  o.shadows = m.shadow != nullptr;
+  o.detail = m.detail;
+  o.scene_depth = m.scene_depth;
+  o.bed = m.bed >= 0;
+  m.sky = gl::buildProgram("sky", shaders::kSkyVertex, shaders::withHeader(shaders::kSkyFragment, o));
+  m.water = gl::buildProgram("water", shaders::withHeader(shaders::kWaterVertex, o),
+                             shaders::withHeader(shaders::kWaterFragment, o));
+  m.solid = gl::buildProgram("solid", shaders::kSolidVertex, shaders::withHeader(shaders::kSolidFragment, o));
+  m.spray = gl::buildProgram("spray", shaders::kSprayVertex, shaders::withHeader(shaders::kSprayFragment, o));
+  m.depth_only = gl::buildProgram("solid depth", shaders::kDepthVertex, shaders::kDepthFragment);
   gl::check("SceneRenderer setup");
 }
 
@@ -302,24 +356,20 @@ SceneRenderer::~SceneRenderer() {
   glDeleteVertexArrays(1, &m.empty_vao);
   glDeleteBuffers(1, &m.spray_vbo);
   glDeleteVertexArrays(1, &m.spray_vao);
-  if (m.depth_fbo) glDeleteFramebuffers(1, &m.depth_fbo);
-  if (m.depth_texture) glDeleteTextures(1, &m.depth_texture);
   m.shadow.reset();
-  glDeleteProgram(m.spray);
-  glDeleteFramebuffers(1, &m.msaa_fbo);
-  glDeleteFramebuffers(1, &m.resolve_fbo);
-  glDeleteRenderbuffers(1, &m.msaa_color);
-  glDeleteRenderbuffers(1, &m.msaa_depth);
-  glDeleteRenderbuffers(1, &m.resolve_color);
-  glDeleteProgram(m.sky);
-  glDeleteProgram(m.water);
-  glDeleteProgram(m.solid);
+  for (GLuint program : {m.sky, m.water, m.solid, m.spray, m.depth_only}) glDeleteProgram(program);
+  const GLuint framebuffers[] = {m.solid_fbo, m.picture_fbo}, textures[] = {m.solid_color, m.solid_depth},
+               renderbuffers[] = {m.picture_color, m.picture_depth};
+  glDeleteFramebuffers(2, framebuffers);
+  glDeleteTextures(2, textures);
+  glDeleteRenderbuffers(2, renderbuffers);
 }
 
 std::string SceneRenderer::contextDescription() const { return impl_->context->description(); }
 int SceneRenderer::samples() const { return impl_->samples; }
 double SceneRenderer::lastPressureScale() const { return impl_->pressure_scale; }
 std::size_t SceneRenderer::splashParticleCount() const { return impl_->splashes.particles().size(); }
+const std::vector<PassTime>& SceneRenderer::passTimes() const { return impl_->clock.passes(); }
 
 namespace {
 
@@ -330,13 +380,11 @@ void setCommon(GLuint program, const Eigen::Vector3f& sun, const Camera& camera)
   glUniform3fv(glGetUniformLocation(program, "uEye"), 1, eye.data());
   glUniform1f(glGetUniformLocation(program, "uFogDensity"), 1.0f / 3600.0f);
   glUniform1i(glGetUniformLocation(program, "uShadowMap"), 1);  // texture unit 1 (unit 2: scene depth)
-  glUniform1i(glGetUniformLocation(program, "uShadows"), 0);
 }
 
 // The shadow map's uniforms of a program in use, when there is one.
 void setShadow(GLuint program, const ShadowMap* shadow) {
   if (!shadow) return;
-  glUniform1i(glGetUniformLocation(program, "uShadows"), 1);
   glUniformMatrix4fv(glGetUniformLocation(program, "uLightViewProj"), 1, GL_FALSE,
                      shadow->lightViewProjection().data());
   glUniform1f(glGetUniformLocation(program, "uShadowTexel"), 1.0f / float(shadow->size()));
@@ -344,6 +392,12 @@ void setShadow(GLuint program, const ShadowMap* shadow) {
 
 void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
   glUniformMatrix4fv(glGetUniformLocation(program, name), 1, GL_FALSE, m.data());
+}
+
+// The solids' samples for a program in use that composes over them (SOLIDS in shaders.cpp).
+void setSolids(GLuint program) {
+  glUniform1i(glGetUniformLocation(program, "uSolidDepth"), 2);
+  glUniform1i(glGetUniformLocation(program, "uSolidColor"), 3);
 }
 
 }  // namespace
@@ -368,6 +422,27 @@ void SceneRenderer::drawShadowMap(Impl& m, const Frame& frame, const Eigen::Vect
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, m.shadow->texture());
   glActiveTexture(GL_TEXTURE0);
+}
+
+// The solids' depth into the picture's (which holds the water's), one sample a pixel, for
+// what is drawn over the picture with depth testing: the spray, the pressure view's waterline.
+void SceneRenderer::drawSolidsDepth(Impl& m, const Frame& frame, const Eigen::Matrix4f& view_proj) {
+  glUseProgram(m.depth_only);
+  setMatrix(m.depth_only, "uViewProj", view_proj);
+  glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+  glEnable(GL_CULL_FACE);
+  const auto& statics = m.look->statics;
+  for (std::size_t i = 0; i < statics.size(); ++i) {
+    if (m.static_top[i] < -kInvisibleDepth || statics[i].plane) continue;
+    setMatrix(m.depth_only, "uModel", poseMatrix(statics[i].pose));
+    m.statics[i].draw();
+  }
+  for (std::size_t i = 0; i < frame.bodies.size(); ++i) {
+    setMatrix(m.depth_only, "uModel", poseMatrix(frame.bodies[i].pose));
+    m.bodies[i].draw();
+  }
+  glDisable(GL_CULL_FACE);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
 }
 
 // Splash droplets as point sprites after the sky (they do not write depth), blended.
@@ -443,6 +518,7 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
     throw Error("SceneRenderer: the frame at t = " + std::to_string(frame.time) + " s has " +
                 std::to_string(frame.bodies.size()) + " bodies, the scene " + std::to_string(look.bodies.size()));
   m.context->makeCurrent();
+  m.clock.start();
   const int w = settings_.width, h = settings_.height;
   const double el = settings_.sun_elevation_deg * kPi / 180.0, az = settings_.sun_azimuth_deg * kPi / 180.0;
   const Eigen::Vector3f sun(float(std::cos(el) * std::cos(az)), float(std::cos(el) * std::sin(az)), float(std::sin(el)));
@@ -460,16 +536,18 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   m.last_time = t;
   m.foam.update(m.looks, t);
   if (m.splash_on && frame_dt > 0.0) m.splashes.update(m.looks, waves, t, frame_dt);
+  m.clock.mark("foam and splashes (CPU)");
   if (m.shadow) drawShadowMap(m, frame, sun, camera);
+  m.clock.mark("shadow map");
 
-  glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
+  // The solids, multisampled. Their colour is read only where their depth says a solid was
+  // drawn: only the depth is cleared.
+  glBindFramebuffer(GL_FRAMEBUFFER, m.solid_fbo);
   glViewport(0, 0, w, h);
   glEnable(GL_FRAMEBUFFER_SRGB);
-  // What the partly transparent sea shows where nothing lies beneath it: the dark depths
-  // (the sky shader's colour below the horizon), linear.
-  glClearColor(toneCurve(0.004f), toneCurve(0.035f), toneCurve(0.07f), 1.0f);
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glClear(GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
+  m.clock.mark("clear");
 
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
@@ -480,14 +558,12 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   setShadow(m.solid, m.shadow.get());
   glUniform1i(glGetUniformLocation(m.solid, "uUnlit"), 0);
   glUniform1f(glGetUniformLocation(m.solid, "uTransparency"), 0.0f);
-  {
-    // Wet band: the splash zone up to about 0.6 of the significant crest height, 4 sqrt(m0) / 2
-    // with m0 = sum A^2 / 2 (ramped), above a 5 cm film.
-    double m0 = 0.0;
-    for (const auto& c : waves.components()) m0 += 0.5 * c.amplitude * c.amplitude;
-    const double crest = 2.0 * std::sqrt(m0) * waves.ramp(t);
-    glUniform1f(glGetUniformLocation(m.solid, "uWetTop"), float(std::min(1.0, 0.05 + 0.6 * crest)));
-  }
+  // Wet band: the splash zone up to about 0.6 of the significant crest height, 4 sqrt(m0) / 2
+  // with m0 = sum A^2 / 2 (ramped), above a 5 cm film.
+  double m0 = 0.0;
+  for (const auto& c : waves.components()) m0 += 0.5 * c.amplitude * c.amplitude;
+  const float wet_top = float(std::min(1.0, 0.05 + 0.6 * 2.0 * std::sqrt(m0) * waves.ramp(t)));
+  glUniform1f(glGetUniformLocation(m.solid, "uWetTop"), wet_top);
   // Hulls and statics are closed and outward-oriented (validated meshes): their back faces
   // are never seen, and skipping them halves the rasteriser's work on solids.
   glEnable(GL_CULL_FACE);
@@ -498,6 +574,8 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
     // Deeper than kInvisibleDepth the water's tint and opacity leave under 2% of a solid's own
     // colour: a deep sea bed is shown by the water's depth colour instead, and not drawn.
     if (m.static_top[i] < -kInvisibleDepth) continue;
+    // The sea bed is shaded by the water, and any plane under it is hidden.
+    if (m.bed >= 0 && statics[i].plane && m.static_top[i] <= m.bed_z) continue;
     setMatrix(m.solid, "uModel", poseMatrix(statics[i].pose));
     m.statics[i].draw();
   }
@@ -546,25 +624,26 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
     }
   }
 
-  // The solids' depth for the water's absorption along the view ray.
-  if (m.scene_depth) {
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.depth_fbo);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_DEPTH_BUFFER_BIT, GL_NEAREST);
-    glBindFramebuffer(GL_FRAMEBUFFER, m.msaa_fbo);
-    glActiveTexture(GL_TEXTURE2);
-    glBindTexture(GL_TEXTURE_2D, m.depth_texture);
-    glActiveTexture(GL_TEXTURE0);
-  }
+  m.clock.mark("solids");
 
-  // The sea over what lies beneath it: colour + framebuffer * transmittance (dual-source blend).
+  // The picture, one sample a pixel: the water and then the sky compose each pixel from the
+  // solids' samples (textures 2 and 3), so that only the solids are multisampled.
+  glBindFramebuffer(GL_FRAMEBUFFER, m.picture_fbo);
+  glClear(GL_DEPTH_BUFFER_BIT);
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(m.solid_target, m.solid_depth);
+  glActiveTexture(GL_TEXTURE3);
+  glBindTexture(m.solid_target, m.solid_color);
+  glActiveTexture(GL_TEXTURE0);
+  m.clock.mark("picture clear");
+
+  // The sea over what lies beneath it: colour + beneath * transmittance, composed in the shader.
   // The pressure view keeps the hulls in sight: no foam.
   m.ocean->update(waves, t, camera.eye, view_proj.cast<double>().inverse(), pressure ? nullptr : &m.foam,
                   m.crest_foam);
   glBindBuffer(GL_ARRAY_BUFFER, m.ocean_vbo);
   glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->vertices().size() * sizeof(float), m.ocean->vertices().data());
-  glEnable(GL_BLEND);
-  glBlendFunc(GL_ONE, GL_SRC1_COLOR);
+  m.clock.mark("sea grid (CPU)");
   setCommon(m.water, sun, camera);
   setShadow(m.water, m.shadow.get());
   setMatrix(m.water, "uViewProj", view_proj);
@@ -573,7 +652,6 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   // The pressure view shows the hulls through a much clearer sea.
   glUniform1f(glGetUniformLocation(m.water, "uClarity"), pressure ? 0.12f : 1.0f);
   glUniform1f(glGetUniformLocation(m.water, "uTime"), float(t));
-  glUniform1i(glGetUniformLocation(m.water, "uDetail"), m.detail ? 1 : 0);
   {
     // Detail waves travel with the largest simulated component.
     Eigen::Vector2f wind(1.0f, 0.0f);
@@ -587,23 +665,32 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   }
   glUniform1f(glGetUniformLocation(m.water, "uPixelAngle"),
               float(2.0 * std::tan(0.5 * camera.fov_y_deg * kPi / 180.0) / h));
-  glUniform1i(glGetUniformLocation(m.water, "uHaveSceneDepth"), m.scene_depth ? 1 : 0);
-  glUniform1i(glGetUniformLocation(m.water, "uSceneDepth"), 2);
   glUniform2f(glGetUniformLocation(m.water, "uViewport"), float(w), float(h));
+  glUniform1f(glGetUniformLocation(m.water, "uWetTop"), wet_top);
+  glUniform1f(glGetUniformLocation(m.water, "uBedZ"), float(m.bed_z));
+  if (m.bed >= 0) {
+    const Eigen::Vector3f bed = linear(look.statics[std::size_t(m.bed)].color);
+    glUniform3fv(glGetUniformLocation(m.water, "uBedColor"), 1, bed.data());
+  }
+  setSolids(m.water);
   glBindVertexArray(m.ocean_vao);
   glDrawElements(GL_TRIANGLES, GLsizei(m.ocean->indices().size()), GL_UNSIGNED_INT, nullptr);
-  glDisable(GL_BLEND);
+  m.clock.mark("sea");
 
   // Sky last, on the far plane, where nothing else was drawn: each pixel is shaded once.
   glDepthFunc(GL_LEQUAL);
   glDepthMask(GL_FALSE);
   setCommon(m.sky, sun, camera);
   setMatrix(m.sky, "uInvViewProj", view_proj.inverse());
+  setSolids(m.sky);
   glBindVertexArray(m.empty_vao);
   glDrawArrays(GL_TRIANGLES, 0, 3);
   glDepthMask(GL_TRUE);
   glDepthFunc(GL_LESS);
+  m.clock.mark("sky");
 
+  // What is drawn over the picture with depth testing needs the solids' depth in it too.
+  if (!m.splashes.particles().empty() || pressure) drawSolidsDepth(m, frame, view_proj);
   drawSpray(m, view_proj, sun, camera, h);
   drawCompartmentWater(m, frame);
 
@@ -627,16 +714,16 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
     }
   }
 
-  // Resolve the samples and read back, bottom row first in GL.
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.msaa_fbo);
-  glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolve_fbo);
-  glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  m.clock.mark("spray, compartments, waterline");
+
+  // Read back, bottom row first in GL.
   glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored sRGB bytes as they are
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.resolve_fbo);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, m.picture_fbo);
   std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
   glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
   gl::check("SceneRenderer::render");
+  m.clock.mark("read-back");
   Image image(w, h);
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* src = &rgba[std::size_t(h - 1 - y) * w * 4];
@@ -647,6 +734,7 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
       dst[3 * x + 2] = src[4 * x + 2];
     }
   }
+  m.clock.mark("RGB conversion");
   return image;
 }
 

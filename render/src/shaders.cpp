@@ -7,21 +7,24 @@ namespace {
 
 // Atmosphere, light and the display transform shared by every program. Colours are linear
 // (scene colours are decoded from sRGB on the CPU); each program ends with toDisplay(), the
-// tone curve, and the framebuffer is sRGB (GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB), so the
-// sRGB encoding is applied exactly once, by the hardware, after blending in linear space.
+// tone curve, and the framebuffers are sRGB (GL_SRGB8_ALPHA8 with GL_FRAMEBUFFER_SRGB), so the
+// sRGB encoding is applied exactly once, by the hardware, after composing in linear space.
+// The programs that use it start with withHeader() (the version line and SAMPLES).
 #define COMMON                                                                         \
-  "#version 330 core\n"                                                                \
   "uniform vec3 uSunDir;\n"                                                            \
   "uniform vec3 uEye;\n"                                                               \
   "uniform float uFogDensity;\n"                                                       \
   "uniform sampler2DShadow uShadowMap;\n"                                              \
   "uniform mat4 uLightViewProj;\n"                                                     \
-  "uniform int uShadows;\n"                                                            \
   "uniform float uShadowTexel;\n"                                                      \
   "const vec3 kSunColor = vec3(1.0, 0.93, 0.80);\n"                                    \
   "const vec3 kHorizon = vec3(0.55, 0.68, 0.84);\n"                                    \
   "const vec3 kZenith = vec3(0.05, 0.16, 0.48);\n"                                     \
   "const vec3 kDepths = vec3(0.004, 0.035, 0.07);\n"                                   \
+  /* Absorption coefficients, 1/m: pure water's absorption at 680, 550 and 450 nm (Pope & \
+     Fry 1997: 0.45, 0.056, 0.015) plus the attenuation of turbid harbour water (about     \
+     0.15 /m: a sea bed 4.5 m down is just visible). */                                     \
+  "const vec3 kSigma = vec3(0.55, 0.2, 0.17);\n"                                       \
   /* Analytic sky: zenith-to-horizon gradient (exponent 0.3 on the elevation's sine)      \
      with a glow round the sun; the disc is added separately where it is seen directly. */ \
   "vec3 skyDome(vec3 d) {\n"                                                           \
@@ -53,10 +56,53 @@ namespace {
      depth tests (2 x 2 percentage-closer filtering); more taps cost too much on llvmpipe,  \
      where the sea bed under the water covers half the screen. */                           \
   "float shadowFactor(vec3 p, vec3 n) {\n"                                             \
-  "  if (uShadows == 0) return 1.0;\n"                                                 \
+  "#if SHADOWS\n"                                                                       \
   "  vec3 s = shadowCoord(p, n);\n"                                                    \
   "  return s.z >= 1.0 ? 1.0 : texture(uShadowMap, s);\n"                              \
+  "#else\n"                                                                            \
+  "  return 1.0;\n"                                                                    \
+  "#endif\n"                                                                           \
+  "}\n"                                                                                \
+  /* A lit solid surface (linear colour c at p with normal n, before fog and tone curve):   \
+     sun diffuse (shadowed) with a sky/sea hemisphere ambient (the normal's share of sky    \
+     and of darker sea light: a cheap ambient occlusion for faces turned down) and a little \
+     specular. Wet band: below uWetTop (the splash zone round the calm waterline) surfaces  \
+     are darker and shinier, as wet materials are (Lekner & Dorf 1988). Used by the solids  \
+     and by the water for the flat sea bed it shows (one lighting for both). */             \
+  "uniform float uWetTop;  /* m, top of the wet band; <= -100: none */\n"             \
+  /* Split as unlit + sunlit * (sun visibility): the water shades the sea bed's terms per \
+     vertex and looks its shadow up per pixel. */                                          \
+  "void solidLight(vec3 c, vec3 p, vec3 n, out vec3 unlit, out vec3 sunlit) {\n"       \
+  "  vec3 v = normalize(uEye - p);\n"                                                  \
+  "  if (dot(n, v) < 0.0) n = -n;\n"                                                   \
+  "  float wet = 1.0 - smoothstep(uWetTop - 0.03, uWetTop + 0.03, p.z);\n"             \
+  "  c *= 1.0 - 0.45 * wet;\n"                                                         \
+  "  float diffuse = max(dot(n, uSunDir), 0.0);\n"                                     \
+  "  vec3 ambient = mix(vec3(0.16, 0.18, 0.20), vec3(0.35, 0.42, 0.52), 0.5 + 0.5 * n.z);\n" \
+  "  vec3 h = normalize(uSunDir + v);\n"                                               \
+  "  float spec = pow(max(dot(n, h), 0.0), mix(40.0, 120.0, wet)) * mix(0.15, 0.5, wet) * step(1e-4, diffuse);\n" \
+  "  unlit = c * ambient;\n"                                                           \
+  "  sunlit = c * 0.95 * kSunColor * diffuse + kSunColor * spec;\n"                    \
+  "}\n"                                                                                \
+  "vec3 litSolid(vec3 c, vec3 p, vec3 n) {\n"                                          \
+  "  vec3 unlit, sunlit;\n"                                                            \
+  "  solidLight(c, p, n, unlit, sunlit);\n"                                            \
+  "  return unlit + sunlit * shadowFactor(p, n);\n"                                    \
   "}\n"
+
+// The solids drawn before the sea and the sky (multisampled, SAMPLES a pixel; 1: not): colour
+// (linear, tone-mapped) and depth per sample, read by the water and the sky, which compose
+// each pixel themselves, sample by sample (SceneRenderer::render).
+#define SOLIDS                                                                         \
+  "#if SAMPLES > 1\n"                                                                  \
+  "uniform sampler2DMS uSolidColor;\n"                                                 \
+  "uniform sampler2DMS uSolidDepth;\n"                                                 \
+  "#define FETCH(t, p, s) texelFetch(t, p, s)\n"                                       \
+  "#else\n"                                                                            \
+  "uniform sampler2D uSolidColor;\n"                                                   \
+  "uniform sampler2D uSolidDepth;\n"                                                   \
+  "#define FETCH(t, p, s) texelFetch(t, p, 0)\n"                                       \
+  "#endif\n"
 
 }  // namespace
 
@@ -69,7 +115,8 @@ void main() {
   gl_Position = vec4(p, 1.0, 1.0);  // the far plane: depth 1, drawn where depth is still clear
 })";
 
-const char* const kSkyFragment = COMMON R"(
+// Drawn where the water left the pixel empty; composes the solids' samples over the sky.
+const char* const kSkyFragment = COMMON SOLIDS R"(
 uniform mat4 uInvViewProj;
 in vec2 vNdc;
 out vec4 fragColor;
@@ -78,18 +125,26 @@ void main() {
   vec3 d = normalize(far.xyz / far.w - uEye);
   // Below the horizon only the water's depths can be seen (through the partly transparent
   // surface): dark water, fading into the horizon haze at grazing angles.
-  vec3 c = d.z >= 0.0 ? skyColor(d) : mix(kDepths, kHorizon, exp(d.z * 25.0));
-  fragColor = vec4(toDisplay(c), 1.0);
+  vec3 c = toDisplay(d.z >= 0.0 ? skyColor(d) : mix(kDepths, kHorizon, exp(d.z * 25.0)));
+  // Each sample: the solid drawn there, or the sky (the multisample resolve, done here).
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  vec3 sum = vec3(0.0);
+  for (int s = 0; s < SAMPLES; ++s)
+    sum += FETCH(uSolidDepth, px, s).r < 1.0 ? FETCH(uSolidColor, px, s).rgb : c;
+  fragColor = vec4(sum / float(SAMPLES), 1.0);
 })";
 
 // Water. Per vertex: position, the normal of the simulated waves (from the grid), the foam, the
 // fog, and what varies slowly over the surface: the reflected sky and the absorption down to a
 // flat sea bed along the refracted view ray (each vertex is a few pixels apart; on a software
 // rasteriser every per-pixel instruction counts). Per fragment: render-only detail waves, the
-// Fresnel factor, the sun's glitter, the absorption down to the solid drawn beneath, foam. Drawn with dual-source blending,
-//   framebuffer = colour + framebuffer * transmittance (per channel),
+// Fresnel factor, the sun's glitter, the absorption down to the solid or the sea bed beneath,
+// foam. Each pixel is composed here, sample by sample, from the solids drawn before:
+//   pixel = colour + beneath * transmittance (per channel),
 // so that what lies under the surface (hulls, the sea bed) is seen through water that absorbs
-// red first (Beer-Lambert), and never through foam.
+// red first (Beer-Lambert), and never through foam; a solid in front of the water is kept. The
+// water itself is shaded once a pixel and drawn without multisampling: on llvmpipe every
+// sample written costs about as much as a pixel shaded (docs/performance-render.md).
 const char* const kWaterVertex = COMMON R"(
 layout(location = 0) in vec3 aPos;
 layout(location = 1) in vec3 aNormal;
@@ -103,10 +158,15 @@ out float vFoam;
 out float vFog;
 out vec3 vSky;                // sky reflected by the simulated waves' normal
 out vec3 vTransmit;           // transmittance down to a flat sea bed
-// Absorption coefficients, 1/m: pure water's absorption at 680, 550 and 450 nm (Pope & Fry
-// 1997: 0.45, 0.056, 0.015) plus the attenuation of turbid harbour water (about 0.15 /m: a sea
-// bed 4.5 m down is just visible).
-const vec3 kSigma = vec3(0.55, 0.2, 0.17);
+#if BED
+uniform float uBedZ;          // m, the flat sea bed (BED)
+uniform vec3 uBedColor;       // linear
+out vec3 vBedPoint;           // where the straight view ray meets the bed
+out vec3 vBedUnlit;           // its light (solidLight) without and with the sun
+out vec3 vBedSunlit;
+out float vBedFog;
+out vec3 vBedTransmit;        // transmittance down to it (at SCENE_DEPTH along the straight ray)
+#endif
 void main() {
   vPos = aPos;
   vNormal = aNormal;
@@ -122,17 +182,25 @@ void main() {
   // Beer-Lambert along it, exp(-sigma d) per channel.
   vec3 rd = refract(-v, n, 0.7519);
   vTransmit = exp(-kSigma * uClarity * max(0.0, (aPos.z + uSeabedDepth) / max(-rd.z, 0.05)));
+#if BED
+  // The bed varies slowly over the surface (vertices are a few pixels apart): its light, fog and
+  // absorption per vertex, its shadow per pixel. (v points to the eye: the ray goes down, -v.)
+  vBedPoint = aPos - v * ((aPos.z - uBedZ) / max(v.z, 1e-4));
+  solidLight(uBedColor, vBedPoint, vec3(0.0, 0.0, 1.0), vBedUnlit, vBedSunlit);
+  vBedFog = 1.0 - exp(-length(vBedPoint - uEye) * uFogDensity);
+  vBedTransmit = vTransmit;
+#if SCENE_DEPTH
+  vBedTransmit = max(vBedTransmit, exp(-kSigma * uClarity * length(vBedPoint - aPos)));
+#endif
+#endif
   gl_Position = uViewProj * vec4(aPos, 1.0);
 })";
 
-const char* const kWaterFragment = COMMON R"(
+const char* const kWaterFragment = COMMON SOLIDS R"(
 uniform float uClarity;       // multiplies the absorption (1: sea water; less: clearer)
 uniform float uTime;          // s
-uniform int uDetail;          // render-only detail waves on/off
 uniform vec2 uWindDir;        // unit: the dominant direction of travel of the simulated waves
 uniform float uPixelAngle;    // rad per pixel (vertical field of view / height)
-uniform int uHaveSceneDepth;  // uSceneDepth holds the depth of the solids drawn before
-uniform sampler2D uSceneDepth;
 uniform mat4 uInvViewProj;
 uniform vec2 uViewport;       // pixels
 in vec3 vPos;
@@ -141,8 +209,14 @@ in float vFoam;
 in float vFog;
 in vec3 vSky;
 in vec3 vTransmit;
-layout(location = 0, index = 0) out vec4 fragColor;
-layout(location = 0, index = 1) out vec4 fragTransmit;
+#if BED
+in vec3 vBedPoint;
+in vec3 vBedUnlit;
+in vec3 vBedSunlit;
+in float vBedFog;
+in vec3 vBedTransmit;
+#endif
+out vec4 fragColor;
 
 // Render-only detail: six short gravity waves (0.4 to 4.2 m, steepness a k = 0.09 each, in a
 // fan about the main direction, w^2 = g k) that the physics never sees. Their mean square slope,
@@ -184,14 +258,14 @@ void main() {
   float a2 = 0.0025;
   // What one pixel covers on the water, m, stretched by the view's incidence.
   float footprint = dist * uPixelAngle / max(v.z, 0.12);
-  if (uDetail != 0) {
-    vec3 d = detailSlope(vPos.xy, footprint);
-    n = normalize(n + vec3(d.xy, 0.0));
-    if (dot(n, v) < 0.02) n = normalize(n + (0.02 - dot(n, v)) * v);
-    a2 += d.z;
-  } else {
-    a2 += 0.02;
-  }
+#if DETAIL
+  vec3 d = detailSlope(vPos.xy, footprint);
+  n = normalize(n + vec3(d.xy, 0.0));
+  if (dot(n, v) < 0.02) n = normalize(n + (0.02 - dot(n, v)) * v);
+  a2 += d.z;
+#else
+  a2 += 0.02;
+#endif
   float nv = max(dot(n, v), 1e-3);
   // Schlick (1994) to the Fresnel reflectance of water, F0 = ((1.33 - 1) / (1.33 + 1))^2 = 0.02.
   float m = 1.0 - nv;
@@ -207,20 +281,40 @@ void main() {
   float Fh = 0.02 + 0.98 * mh2 * mh2 * mh;
   float nl = max(dot(n, uSunDir), 0.0);
   vec3 glitter = kSunColor * 3.0 * lit * ggx(nh, a2) * Fh * step(0.0, nl) / (4.0 * nv);
-  // Absorption down to what lies beneath: a flat sea bed (per vertex) or, with the scene's depth,
-  // the solid drawn there, whichever is nearer (the straight ray to it: a screen-space lookup).
-  vec3 T = vTransmit;
-  if (uHaveSceneDepth != 0) {
-    float depth = texture(uSceneDepth, gl_FragCoord.xy / uViewport).r;
-    if (depth < 1.0) {
-      vec4 q = uInvViewProj * vec4(2.0 * gl_FragCoord.xy / uViewport - 1.0, 2.0 * depth - 1.0, 1.0);
-      T = max(T, exp(-vec3(0.55, 0.2, 0.17) * uClarity * length(q.xyz / q.w - vPos)));
-    }
+  // What lies beneath, sample by sample: the solids drawn before (their depth tells which
+  // samples lie under this water and which in front of it), else the flat sea bed where the
+  // straight view ray meets it, else the dark depths.
+  ivec2 px = ivec2(gl_FragCoord.xy);
+  float solidDepth[SAMPLES];
+  float behindDepth = 1.0;  // the first sample whose solid lies under the water
+  for (int s = 0; s < SAMPLES; ++s) {
+    solidDepth[s] = FETCH(uSolidDepth, px, s).r;
+    if (solidDepth[s] >= gl_FragCoord.z && solidDepth[s] < behindDepth && behindDepth >= 1.0)
+      behindDepth = solidDepth[s];
   }
+#if BED
+  vec3 bed = toDisplay(mix(vBedUnlit + vBedSunlit * shadowFactor(vBedPoint, vec3(0.0, 0.0, 1.0)), kHorizon, vBedFog));
+  vec3 Tbed = vBedTransmit;
+#else
+  vec3 bed = toDisplay(kDepths);
+  vec3 Tbed = vTransmit;
+#endif
+  // Absorption down to what lies beneath: a flat sea bed (per vertex) or, at kHigh, the solid
+  // (the first sample under water) or the bed, whichever is nearer, along the straight ray.
+  vec3 T = vTransmit;
+#if SCENE_DEPTH
+  if (behindDepth < 1.0) {
+    vec4 q = uInvViewProj * vec4(2.0 * gl_FragCoord.xy / uViewport - 1.0, 2.0 * behindDepth - 1.0, 1.0);
+    T = max(T, exp(-kSigma * uClarity * length(q.xyz / q.w - vPos)));
+  }
+#endif
+  // The surface's colour is linear in the transmittance T down to what lies beneath:
+  //   colour = A + B T, transmit = keep T (before the tone curve).
   // Light scattered back up by the water body: the deep colour, lit by sun and sky.
   vec3 scatter = vec3(0.012, 0.10, 0.13) * (0.35 + 0.65 * max(uSunDir.z, 0.0) * lit);
-  vec3 colour = F * vSky + glitter + (1.0 - F) * (1.0 - T) * scatter;
-  vec3 transmit = (1.0 - F) * T;
+  vec3 A = F * vSky + glitter + (1.0 - F) * scatter;
+  vec3 B = -(1.0 - F) * scatter;
+  float keep = 1.0 - F;
   // Foam: white water, broken into streaks and patches by three slow ripples at odd angles and
   // scales (2.9, 1.9, 1.15 m); the more foam, the more of the pattern is covered. Where a pixel
   // is too coarse for the pattern it is replaced by its mean cover.
@@ -232,13 +326,29 @@ void main() {
     float resolved = clamp(1.15 / (6.0 * footprint) - 0.5, 0.0, 1.0);
     float cover = mix(0.8 * vFoam, patterned, resolved);
     vec3 foam = vec3(0.85) * (0.45 * (0.5 + 0.5 * n.z) + 0.8 * kSunColor * nl * lit);
-    colour = mix(colour, foam, cover);
-    transmit *= 1.0 - cover;
+    A = mix(A, foam, cover);
+    B *= 1.0 - cover;
+    keep *= 1.0 - cover;
   }
-  colour = mix(colour, kHorizon, vFog);
-  transmit *= 1.0 - vFog;
-  fragColor = vec4(toDisplay(colour), 1.0);
-  fragTransmit = vec4(transmit, 1.0);
+  A = mix(A, kHorizon, vFog);
+  B *= 1.0 - vFog;
+  keep *= 1.0 - vFog;
+  // Each sample: the solid in front of the water, or the water over what lies beneath,
+  //   display = toDisplay(A + B T) + beneath * keep T
+  // (per channel, in linear display values: what blending did before; the multisample resolve
+  // is done here too).
+  vec3 overSolid = toDisplay(A + B * T);
+  vec3 overBed = toDisplay(A + B * Tbed) + bed * keep * Tbed;
+  vec3 sum = vec3(0.0);
+  for (int s = 0; s < SAMPLES; ++s) {
+    if (solidDepth[s] >= 1.0) {
+      sum += overBed;
+    } else {
+      vec3 solid = FETCH(uSolidColor, px, s).rgb;
+      sum += solidDepth[s] < gl_FragCoord.z ? solid : overSolid + solid * keep * T;
+    }
+  }
+  fragColor = vec4(sum / float(SAMPLES), 1.0);
 })";
 
 const char* const kSolidVertex = R"(#version 330 core
@@ -258,36 +368,19 @@ void main() {
   gl_Position = uViewProj * w;
 })";
 
-// Solids: sun diffuse (shadowed by the shadow map) with a sky/sea hemisphere ambient (the
-// normal's share of sky and of darker sea light: a cheap ambient occlusion for faces turned
-// down) and a little specular. Wet band: below uWetTop (the splash zone round the calm
-// waterline) surfaces are darker and shinier, as wet materials are (Lekner & Dorf 1988).
-// Under water they are not tinted: the water drawn over them absorbs along the view ray.
+// Solids: litSolid() (COMMON: sun, shadow, hemisphere ambient, specular, the wet band).
+// Under water they are not tinted: the water drawn after them absorbs along the view ray.
 // uUnlit draws colour as is (the pressure view's scale, the waterline).
 // uTransparency (0 unless set: opaque) lets the compartment water be drawn see-through.
 const char* const kSolidFragment = COMMON R"(
 uniform int uUnlit;
 uniform float uTransparency;
-uniform float uWetTop;        // m, top of the wet band; <= -100: none
 in vec3 vPos;
 in vec3 vNormal;
 in vec3 vColor;
 out vec4 fragColor;
 void main() {
-  vec3 c = vColor;
-  if (uUnlit == 0) {
-    vec3 n = normalize(vNormal);
-    vec3 v = normalize(uEye - vPos);
-    if (dot(n, v) < 0.0) n = -n;
-    float wet = 1.0 - smoothstep(uWetTop - 0.03, uWetTop + 0.03, vPos.z);
-    c *= 1.0 - 0.45 * wet;
-    float diffuse = max(dot(n, uSunDir), 0.0);
-    if (diffuse > 0.0) diffuse *= shadowFactor(vPos, n);
-    vec3 ambient = mix(vec3(0.16, 0.18, 0.20), vec3(0.35, 0.42, 0.52), 0.5 + 0.5 * n.z);
-    vec3 h = normalize(uSunDir + v);
-    float spec = pow(max(dot(n, h), 0.0), mix(40.0, 120.0, wet)) * mix(0.15, 0.5, wet) * step(1e-4, diffuse);
-    c = c * (ambient + 0.95 * kSunColor * diffuse) + kSunColor * spec;
-  }
+  vec3 c = uUnlit == 0 ? litSolid(vColor, vPos, normalize(vNormal)) : vColor;
   c = applyFog(c, vPos);
   // Unlit colours (the pressure scale's waterline) are shown as given, like the legend.
   fragColor = vec4(uUnlit != 0 ? c : toDisplay(c), 1.0 - uTransparency);
@@ -317,5 +410,22 @@ void main() {
   vec3 c = vec3(0.9) * (0.55 + 0.6 * kSunColor * max(uSunDir.z, 0.0));
   fragColor = vec4(toDisplay(c), vFade * (1.0 - r2));
 })";
+
+// Depth only (the shadow map; the solids' depth under the spray): position through uModel and
+// uViewProj, no colour.
+const char* const kDepthVertex = R"(#version 330 core
+layout(location = 0) in vec3 aPos;
+uniform mat4 uModel;
+uniform mat4 uViewProj;
+void main() { gl_Position = uViewProj * uModel * vec4(aPos, 1.0); })";
+
+const char* const kDepthFragment = R"(#version 330 core
+void main() {})";
+
+std::string withHeader(const char* source, const ProgramOptions& o) {
+  auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
+  return "#version 330 core\n" + define("SAMPLES", o.samples < 1 ? 1 : o.samples) + define("SHADOWS", o.shadows) +
+         define("DETAIL", o.detail) + define("SCENE_DEPTH", o.scene_depth) + define("BED", o.bed) + source;
+}
 
 }  // namespace bhydro::render::shaders

@@ -5,24 +5,13 @@
 #include <cmath>
 
 #include "bhydro/error.h"
+#include "shaders.h"
 
 namespace bhydro::render {
-namespace {
-
-const char* const kDepthVertex = R"(#version 330 core
-layout(location = 0) in vec3 aPos;
-uniform mat4 uModel;
-uniform mat4 uLightViewProj;
-void main() { gl_Position = uLightViewProj * uModel * vec4(aPos, 1.0); })";
-
-const char* const kDepthFragment = R"(#version 330 core
-void main() {})";
-
-}  // namespace
 
 ShadowMap::ShadowMap(int size) : size_(size) {
   if (size < 64 || size > 8192) throw Error("shadow map size must be between 64 and 8192 texels");
-  program_ = gl::buildProgram("shadow depth", kDepthVertex, kDepthFragment);
+  program_ = gl::buildProgram("shadow depth", shaders::kDepthVertex, shaders::kDepthFragment);
   model_location_ = glGetUniformLocation(program_, "uModel");
   glGenTextures(1, &texture_);
   glBindTexture(GL_TEXTURE_2D, texture_);
@@ -89,7 +78,7 @@ void ShadowMap::begin(const Eigen::Matrix4f& light_view_proj) {
   glPolygonOffset(1.5f, 2.0f);
   glDisable(GL_CULL_FACE);
   glUseProgram(program_);
-  glUniformMatrix4fv(glGetUniformLocation(program_, "uLightViewProj"), 1, GL_FALSE, light_view_proj.data());
+  glUniformMatrix4fv(glGetUniformLocation(program_, "uViewProj"), 1, GL_FALSE, light_view_proj.data());
 }
 
 void ShadowMap::setModel(const Eigen::Matrix4f& model) const {

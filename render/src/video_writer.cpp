@@ -44,7 +44,9 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   cmd << "ffmpeg -nostdin -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height
       << " -framerate " << fps << " -i - ";
   if (ext == ".mp4")
-    cmd << "-c:v libx264 -preset veryfast -crf 21 -pix_fmt yuv420p -movflags +faststart ";
+    // superfast: 15 ms of CPU a 1280 x 720 frame against veryfast's 20, files 1.6 times larger
+    // (docs/performance-render.md).
+    cmd << "-c:v libx264 -preset superfast -crf 21 -pix_fmt yuv420p -movflags +faststart ";
   else  // one palette for the clip, dithered: small files, no banding in the sky
     cmd << "-filter_complex \"split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=4\" "
            "-loop 0 ";
@@ -54,30 +56,68 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   std::signal(SIGPIPE, SIG_IGN);
   pipe_ = popen(cmd.str().c_str(), "w");
   if (!pipe_) throw Error("cannot start ffmpeg for '" + path + "'");
+  writer_ = std::thread([this] { feed(); });
 }
 
 VideoWriter::~VideoWriter() {
+  stopWriter();
   if (pipe_) pclose(pipe_);
 }
 
-void VideoWriter::write(const Image& frame) {
+void VideoWriter::feed() {
+  std::unique_lock<std::mutex> lock(mutex_);
+  for (;;) {
+    changed_.wait(lock, [&] { return !queue_.empty() || closing_; });
+    if (queue_.empty()) return;  // closing, all written
+    Image frame = std::move(queue_.front());
+    queue_.pop_front();
+    changed_.notify_all();
+    if (failed_) continue;  // drop the rest: write() reports the failure
+    lock.unlock();
+    const bool ok = std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) == frame.rgb.size();
+    lock.lock();
+    if (!ok) {
+      failed_ = true;
+      changed_.notify_all();
+    }
+  }
+}
+
+void VideoWriter::stopWriter() {
+  if (!writer_.joinable()) return;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    closing_ = true;
+  }
+  changed_.notify_all();
+  writer_.join();
+}
+
+void VideoWriter::write(const Image& frame) { write(Image(frame)); }
+
+void VideoWriter::write(Image&& frame) {
   if (!pipe_) throw Error("video '" + path_ + "': already finished");
   if (frame.width != width_ || frame.height != height_)
     throw Error("video '" + path_ + "': frame size differs from the clip's");
-  if (std::fwrite(frame.rgb.data(), 1, frame.rgb.size(), pipe_) != frame.rgb.size())
-    throw Error("video '" + path_ + "': ffmpeg stopped taking frames (see " + log_path_ + ")");
+  std::unique_lock<std::mutex> lock(mutex_);
+  changed_.wait(lock, [&] { return queue_.size() < kQueuedFrames || failed_; });
+  if (failed_) throw Error("video '" + path_ + "': ffmpeg stopped taking frames (see " + log_path_ + ")");
+  queue_.push_back(std::move(frame));
   ++frames_;
+  changed_.notify_all();
 }
 
 void VideoWriter::finish() {
   if (!pipe_) return;
+  stopWriter();
+  const bool lost = failed_;
   const int status = pclose(pipe_);
   pipe_ = nullptr;
   std::ifstream log(log_path_);
   std::stringstream text;
   text << log.rdbuf();
   log.close();
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || lost)
     throw Error("ffmpeg failed to write '" + path_ + "': " + text.str());
   std::error_code ec;
   std::filesystem::remove(log_path_, ec);

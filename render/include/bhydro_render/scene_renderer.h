@@ -8,6 +8,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "bhydro_render/camera.h"
 #include "bhydro_render/frame.h"
@@ -37,6 +38,17 @@ struct RenderSettings {
   bool shadows = true;              // sun shadow map (medium, high)
   bool splashes = true;             // splash and spray particles (medium, high)
   bool foam = true;                 // crest foam (medium, high); hull and wake foam (all)
+  // Measurements only (bench/render_harbour_bench.cpp): glFinish() after each pass and time it
+  // (SceneRenderer::passTimes()). Serialises the CPU side with llvmpipe's threads: slower.
+  bool time_passes = false;
+};
+
+// One pass of the last frame drawn with RenderSettings::time_passes: wall time and the whole
+// process's CPU time (the main thread and llvmpipe's rasteriser threads), ms.
+struct PassTime {
+  std::string name;
+  double wall_ms = 0.0;
+  double cpu_ms = 0.0;
 };
 
 // The pressure view's colour scale: 0 (blue) .. 1 (red) through cyan, green and yellow.
@@ -61,11 +73,14 @@ class SceneRenderer {
   double lastPressureScale() const;
   // Splash droplets alive after the last frame.
   std::size_t splashParticleCount() const;
+  // The passes of the last frame, in order, with RenderSettings::time_passes; empty otherwise.
+  const std::vector<PassTime>& passTimes() const;
 
  private:
   struct Impl;
   static void drawHoles(Impl& m, const Frame& frame, const Camera& camera, int image_height);
   static void drawCompartmentWater(Impl& m, const Frame& frame);
+  static void drawSolidsDepth(Impl& m, const Frame& frame, const Eigen::Matrix4f& view_proj);
   static void drawShadowMap(Impl& m, const Frame& frame, const Eigen::Vector3f& sun, const Camera& camera);
   static void drawSpray(Impl& m, const Eigen::Matrix4f& view_proj, const Eigen::Vector3f& sun, const Camera& camera,
                         int image_height);

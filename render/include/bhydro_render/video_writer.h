@@ -1,9 +1,15 @@
 // Video output: raw RGB frames streamed to an ffmpeg child process through a pipe, which
-// encodes H.264 (yuv420p, playable everywhere) for .mp4 or a palette GIF for .gif.
+// encodes H.264 (yuv420p, playable everywhere) for .mp4 or a palette GIF for .gif. A writer
+// thread feeds the pipe from a small queue, so that the caller draws the next frame while
+// ffmpeg takes this one; the frames reach ffmpeg in order, byte for byte.
 #pragma once
 
+#include <condition_variable>
 #include <cstdio>
+#include <deque>
+#include <mutex>
 #include <string>
+#include <thread>
 
 #include "bhydro_render/image.h"
 
@@ -18,9 +24,14 @@ class VideoWriter {
   VideoWriter(const VideoWriter&) = delete;
   VideoWriter& operator=(const VideoWriter&) = delete;
 
+  // Queues the frame (waits while kQueuedFrames are queued). Throws bhydro::Error for a frame of
+  // another size, or when ffmpeg stopped taking frames (found then or at an earlier frame).
   void write(const Image& frame);
-  // Closes the pipe and waits for ffmpeg; throws bhydro::Error with its log if it failed.
+  void write(Image&& frame);
+  // Writes what is queued, closes the pipe and waits for ffmpeg; throws bhydro::Error with its
+  // log if it failed.
   void finish();
+  static constexpr std::size_t kQueuedFrames = 3;
   int frames() const { return frames_; }
 
   // True for the extensions this writer takes.
@@ -30,8 +41,16 @@ class VideoWriter {
   std::string path_;
   std::string log_path_;
   int width_, height_;
+  void feed();        // the writer thread
+  void stopWriter();  // ends and joins the writer thread; the queue is written first
   FILE* pipe_ = nullptr;
   int frames_ = 0;
+  std::mutex mutex_;
+  std::condition_variable changed_;
+  std::deque<Image> queue_;
+  bool closing_ = false;
+  bool failed_ = false;  // fwrite() to ffmpeg failed
+  std::thread writer_;
 };
 
 }  // namespace bhydro::render
