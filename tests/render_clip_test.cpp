@@ -121,6 +121,41 @@ TEST(RenderClip, BadOutputsAreErrors) {
   EXPECT_THROW(renderClip(sim, o), Error);
 }
 
+// render.quality chooses the look (and with it the default multisampling: none at low);
+// ClipOptions::quality (bhydro render --quality) overrides it; a bad name is an error naming the key.
+TEST(RenderClip, SceneQualityIsUsedUnlessOverridden) {
+  SceneDef scene = smallScene();
+  EXPECT_EQ(scene.render.quality, "high");  // the default
+  scene = parseScene(R"({"bodies": [{"name": "ball", "mesh": {"generator": "sphere", "radius": 0.5}, "mass": 250}],
+                         "dt": 0.02, "duration": 0.2, "render": {"quality": "low"}})",
+                     "q", ".");
+  EXPECT_EQ(scene.render.quality, "low");
+  const std::string dir = test::scratchDir("render_clip_quality");
+  auto film = [&](const std::string& quality) {
+    Simulation sim(scene);
+    ClipOptions o;
+    o.out = dir + "/q.png";
+    o.width = 64;
+    o.height = 48;
+    o.progress = false;
+    o.quality = quality;
+    return renderClip(sim, o);
+  };
+  const ClipReport from_scene = film("");
+  EXPECT_EQ(from_scene.quality, "low");
+  EXPECT_EQ(from_scene.samples, 0);
+  const ClipReport overridden = film("medium");
+  EXPECT_EQ(overridden.quality, "medium");
+  EXPECT_EQ(overridden.samples, 4);
+  try {
+    parseScene(R"({"bodies": [], "render": {"quality": "ultra"}})", "q", ".");
+    FAIL() << "no error";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("render.quality"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("'ultra'"), std::string::npos) << e.what();
+  }
+}
+
 TEST(RenderOverlay, TracesAreDrawnBottomLeft) {
   Simulation sim(smallScene());
   const auto look = captureLook(sim);

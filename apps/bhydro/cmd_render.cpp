@@ -63,7 +63,8 @@ int run(Options& o) {
   }
   const double fps = r.wall_s > 0 ? r.frames / r.wall_s : 0.0;
   std::cout << std::fixed << std::setprecision(2) << "wrote " << o.clip.out << ": " << r.frames << " frame(s) "
-            << o.clip.width << "x" << o.clip.height << ", " << r.simulated_s << " s simulated in " << r.steps
+            << o.clip.width << "x" << o.clip.height << " (quality " << r.quality << ", " << r.samples << "x MSAA), "
+            << r.simulated_s << " s simulated in " << r.steps
             << " steps; " << r.wall_s << " s wall (" << fps << " frames/s; physics " << r.physics_s << " s, render "
             << r.render_s << " s, encode " << r.encode_s << " s)\n";
   return 0;
@@ -87,7 +88,8 @@ const bool registered = registerCommand(
            ->check(CLI::Range(0, 16));
        app.add_option("--quality", o->clip.quality,
                       "Look: low (waves, sky, glitter, hull foam), medium (+ detail waves, crest foam, splashes, "
-                      "shadows), high (+ finer shadows, sea bed seen through the water; the default)")
+                      "shadows), high (+ finer shadows, absorption down to what lies beneath; the default); "
+                      "overrides the scene's render.quality")
            ->check(CLI::IsMember({"low", "medium", "high"}));
        app.add_flag("--pressure", o->pressure, "Engineer's view: hull triangles by pressure, waterline");
        app.add_flag("--quiet", o->quiet, "No progress bar");

@@ -51,7 +51,8 @@ ClipReport renderFrames(FrameSource& source, const RenderDef& scene_look, double
   RenderSettings settings;
   settings.width = o.width;
   settings.height = o.height;
-  settings.quality = parseRenderQuality(o.quality, "--quality");
+  settings.quality = o.quality.empty() ? parseRenderQuality(look.quality, "render.quality")
+                                       : parseRenderQuality(o.quality, "--quality");
   settings.samples = o.samples >= 0 ? o.samples : settings.quality == RenderQuality::kLow ? 0 : 4;
   settings.pressure_view = look.pressure_view;
   settings.sun_elevation_deg = look.sun_elevation_deg;
@@ -65,6 +66,8 @@ ClipReport renderFrames(FrameSource& source, const RenderDef& scene_look, double
 
   ClipReport report;
   report.context = renderer.contextDescription();
+  report.quality = o.quality.empty() ? look.quality : o.quality;
+  report.samples = renderer.samples();
   // Frame k shows the state at t = start + k / fps; a still shows the state at start + duration.
   const int frames = still ? 1 : std::max(1, static_cast<int>(std::lround(duration * o.fps)));
   const int samples = still ? std::max(1, static_cast<int>(std::lround(duration * o.fps))) + 1 : frames;

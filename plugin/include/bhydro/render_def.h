@@ -38,6 +38,8 @@ struct RenderDef {
   std::string title;                     // title at the top-left; empty: the scene file's name
   bool show_title = true;                // draw the title
   bool show_time = true;                 // draw the time ("t = 12.3 s") at the top-right
+  std::string quality = "high";          // "low", "medium" or "high": how much of the look is drawn
+                                         // (docs/rendering.md, Quality); bhydro render --quality overrides
 };
 
 }  // namespace bhydro

@@ -678,7 +678,7 @@ CameraDef parseCamera(const Field& f) {
 RenderDef parseRender(const Field& f) {
   RenderDef r;
   f.allowOnly({"camera", "pressure_view", "traces", "sun_elevation_deg", "sun_azimuth_deg", "trace_window_s", "title",
-               "show_title", "show_time"});
+               "show_title", "show_time", "quality"});
   if (f.has("camera")) r.camera = parseCamera(f["camera"]);
   if (f.has("pressure_view")) r.pressure_view = f["pressure_view"].boolean();
   if (f.has("sun_elevation_deg")) r.sun_elevation_deg = f["sun_elevation_deg"].number();
@@ -687,6 +687,11 @@ RenderDef parseRender(const Field& f) {
   if (f.has("title")) r.title = f["title"].string();
   if (f.has("show_title")) r.show_title = f["show_title"].boolean();
   if (f.has("show_time")) r.show_time = f["show_time"].boolean();
+  if (f.has("quality")) {
+    r.quality = f["quality"].string();
+    if (r.quality != "low" && r.quality != "medium" && r.quality != "high")
+      f["quality"].fail("must be low, medium or high, not '" + r.quality + "'");
+  }
   if (f.has("traces")) {
     const Field t = f["traces"];
     for (std::size_t i = 0; i < t.arraySize(); ++i) {

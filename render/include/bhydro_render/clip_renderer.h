@@ -22,7 +22,8 @@ struct ClipOptions {
   double duration = 0.0;               // simulated seconds filmed; 0: the scene's (or the recording's) duration
   double start = 0.0;                  // simulated seconds run before the first frame
   int samples = -1;                    // multisampling; -1: by quality (0 at low, 4 otherwise)
-  std::string quality = "high";        // low, medium or high (RenderQuality, scene_renderer.h)
+  std::string quality;                 // low, medium or high (RenderQuality, scene_renderer.h);
+                                       // empty: the scene's render.quality
   bool progress = true;                // progress bar on stderr
   std::optional<bool> pressure_view;   // overrides the scene's render.pressure_view
   std::string camera_mode;             // overrides render.camera.mode when not empty
@@ -39,6 +40,8 @@ struct ClipReport {
   double render_s = 0.0;               // drawing and reading back
   double encode_s = 0.0;               // overlays and writing (incl. waiting for ffmpeg)
   std::string context;                 // the GL context's description
+  std::string quality;                 // the look drawn: low, medium or high
+  int samples = 0;                     // multisampling of the solids (0: none)
 };
 
 // Where the frames of a clip come from. frameAt() is called with non-decreasing times.
