@@ -63,7 +63,8 @@ int run(Options& o) {
   }
   const double fps = r.wall_s > 0 ? r.frames / r.wall_s : 0.0;
   std::cout << std::fixed << std::setprecision(2) << "wrote " << o.clip.out << ": " << r.frames << " frame(s) "
-            << o.clip.width << "x" << o.clip.height << " (quality " << r.quality << ", " << r.samples << "x MSAA), "
+            << o.clip.width << "x" << o.clip.height << " (quality " << r.quality << ", "
+            << (r.samples > 0 ? std::to_string(r.samples) + "x MSAA" : std::string("no MSAA")) << "), "
             << r.simulated_s << " s simulated in " << r.steps
             << " steps; " << r.wall_s << " s wall (" << fps << " frames/s; physics " << r.physics_s << " s, render "
             << r.render_s << " s, encode " << r.encode_s << " s)\n";
