@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <string>
 
 #include "bhydro/bem_middle_field_drift.h"
 #include "bhydro/bem_near_field_drift.h"
@@ -44,30 +45,24 @@ struct FloatingBody {
   BemSolver solver;
   Mat6 mass, stiffness;
 };
-FloatingBody floatingBody(const TriangleMesh& hull, const Vec3& cg, double gyration) {
+FloatingBody floatingBody(const TriangleMesh& hull, const Vec3& cg, double gyration, double depth = kInfiniteDepth) {
   BemOptions o;
   o.reference_point = cg;
+  o.depth = depth;
   const Hydrostatics hs = computeHydrostatics(hull, cg);
-  return {BemSolver(PanelMesh::fromTriangles(immersedMesh(hull)), o), massMatrix(kRho * hs.volume, gyration),
+  return {BemSolver(PanelMesh::fromTriangles(immersedMesh(hull), depth), o), massMatrix(kRho * hs.volume, gyration),
           hs.stiffness};
 }
 
-}  // namespace
-
-// The field potential and velocity are one field: the velocity equals the central difference of
-// the potential (checks the Green function's second derivatives), and the diffraction potential
-// off the hull matches the panel value next to it.
-TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
-  BemOptions o;
-  const BemSolver solver(PanelMesh::fromTriangles(immersedMesh(makeSphere(1.0, 10, 24))), o);
-  const double w = std::sqrt(1.2 * kG);
-  const FrequencyResult r = solver.solveFrequency(w, {0.3});
+// The field velocity at x against the central difference of the field potential (step 1e-4 m),
+// for a radiation mode and the diffraction of `r`, to 1e-5 of the velocity's size.
+void expectVelocityIsTheGradient(const BemSolver& solver, const FrequencyResult& r, const Vec3& x) {
+  const double w = r.omega, beta = r.headings[0];
   Eigen::MatrixXcd phi(Eigen::Index(solver.panels().count()), 2), vn(phi.rows(), 2);
   phi.col(0) = r.radiation_potential.col(0);
   vn.col(0) = solver.generalisedNormals().col(0).cast<Complex>();
   phi.col(1) = r.diffraction_potential.col(0);
-  vn.col(1) = -solver.incidentNormalVelocity(w, 0.3);
-  const Vec3 x(1.3, 0.4, -0.35);
+  vn.col(1) = -solver.incidentNormalVelocity(w, beta);
   const double h = 1e-4;
   std::vector<Vec3> pts = {x};
   for (int c = 0; c < 3; ++c) {
@@ -83,7 +78,83 @@ TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
       const Complex u = f.velocity[std::size_t(col)](0, c);
       EXPECT_LT(std::abs(fd - u), 1e-5 * (1.0 + std::abs(u))) << col << " " << c << " fd " << fd << " u " << u;
     }
+}
+
+// The middle field against the far field at frequency w for each heading, fixed and freely
+// floating: below 3 % of the far field (of the fixed body's drift where the floating body hardly
+// drifts, in long waves). `label` names the case in the printed values.
+void expectMiddleMatchesFar(const FloatingBody& body, const MiddleFieldDrift& mf, double w,
+                            const std::vector<double>& headings, const std::string& label) {
+  const BemSolver& solver = body.solver;
+  const double s = kRho * kG;
+  const FrequencyResult r = solver.solveFrequency(w, headings);
+  const std::vector<CVec6> fixed(headings.size(), CVec6::Zero());
+  const std::vector<CVec6> xi = floatingMotions(r, body.mass, body.stiffness);
+  const std::vector<Eigen::Vector2d> far_fixed = solver.farFieldDrift(r, fixed), far = solver.farFieldDrift(r, xi);
+  const MiddleFieldDrift::Field field = mf.field(r);
+  const std::vector<Vec3> mid_fixed = mf.drift(field, fixed), mid = mf.drift(field, xi);
+  for (std::size_t h = 0; h < headings.size(); ++h) {
+    const double scale_fixed = far_fixed[h].norm();
+    const double err_fixed = (mid_fixed[h].head<2>() - far_fixed[h]).norm() / scale_fixed;
+    const double scale = std::max(far[h].norm(), scale_fixed);
+    const double err = (mid[h].head<2>() - far[h]).norm() / scale;
+    std::cout << label << " beta " << headings[h] << " |pitch| " << std::abs(xi[h][4]) << ": fixed far "
+              << far_fixed[h].x() / s << " mid " << mid_fixed[h].x() / s << " (" << 100 * err_fixed
+              << " %); floating far " << far[h].x() / s << " mid " << mid[h].x() / s << " (" << 100 * err
+              << " %) rho g A^2 R\n";
+    EXPECT_LT(err_fixed, 0.03) << "fixed " << label;
+    EXPECT_LT(err, 0.03) << "floating " << label;
+  }
+}
+
+}  // namespace
+
+// The field potential and velocity are one field: the velocity equals the central difference of
+// the potential (checks the Green function's second derivatives), and the diffraction potential
+// off the hull matches the panel value next to it.
+TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
+  BemOptions o;
+  const BemSolver solver(PanelMesh::fromTriangles(immersedMesh(makeSphere(1.0, 10, 24))), o);
+  const double w = std::sqrt(1.2 * kG);
+  expectVelocityIsTheGradient(solver, solver.solveFrequency(w, {0.3}), Vec3(1.3, 0.4, -0.35));
   EXPECT_THROW(MiddleFieldDrift(solver, ControlSurfaceDef{0.9, 0.0}), Error);
+}
+
+// The same in water of depth 2 (the finite-depth Green function, its second derivatives by
+// differences), at a point in the water and one on the calm water (one-sided in z there); a
+// control surface below the bed is refused.
+TEST(bemMiddleFieldDrift, FiniteDepthFieldVelocityIsTheGradientOfThePotential) {
+  BemOptions o;
+  o.depth = 2.0;
+  const BemSolver solver(PanelMesh::fromTriangles(immersedMesh(makeSphere(1.0, 10, 24)), o.depth), o);
+  const FrequencyResult r = solver.solveFrequency(std::sqrt(0.8 * kG), {0.3});
+  expectVelocityIsTheGradient(solver, r, Vec3(1.3, 0.4, -0.35));
+  expectVelocityIsTheGradient(solver, r, Vec3(-0.9, 1.1, -1.7));
+  EXPECT_THROW(MiddleFieldDrift(solver, ControlSurfaceDef{1.5, 2.5}), Error);
+  EXPECT_NO_THROW(MiddleFieldDrift(solver, ControlSurfaceDef{1.5, 2.0}));
+}
+
+// Chen (2007) in finite depth: the freely floating seed cylinder 1 (R = T = 1, G at z = -0.515,
+// gyration 0.74) in water of depth h = 2 (1 m under the keel) at kh 0.7, 1 and 1.3, head and
+// oblique seas, fixed and floating: middle field (the control surface from the calm water to the
+// bed, the finite-depth Green function's velocities and the incident wave's cosh k(z+h) / cosh kh
+// profile) against the far field (Maruo's formula with the Kochin function of the depth) within
+// 3 %. Measured: see docs/theory-bem.md, sec. 8.3.
+TEST(bemMiddleFieldDrift, FiniteDepthSeedCylinderMatchesFarField) {
+  const double depth = 2.0;
+  const FloatingBody body = floatingBody(makeSeedCylinder1(), Vec3(0, 0, -0.515), 0.74, depth);
+  const BemSolver& solver = body.solver;
+  ControlSurfaceDef cs;
+  cs.depth = depth;  // to the bed: no disc
+  cs.azimuthal = 48;
+  cs.vertical = 12;
+  const MiddleFieldDrift mf(solver, cs);
+  EXPECT_EQ(mf.depth(), depth);
+  for (double kh : {0.7, 1.0, 1.3}) {
+    const double k = kh / depth;
+    expectMiddleMatchesFar(body, mf, std::sqrt(kG * k * std::tanh(kh)), {0.0, 0.5},
+                           "cylinder 1, h = 2, kh " + std::to_string(kh));
+  }
 }
 
 // Measured |F_mid - F_far| / |F_far|: fixed 0.004, 0.026, 0.066, 0.13, 0.36 % at kR 0.2, 0.5, 0.8,
@@ -97,29 +168,8 @@ TEST(bemMiddleFieldDrift, SeedCylinderMatchesFarField) {
   const FloatingBody body = floatingBody(makeSeedCylinder1(), Vec3(0, 0, -0.515), 0.74);
   const BemSolver& solver = body.solver;
   const MiddleFieldDrift mf(solver);
-  const std::vector<double> headings = {0.0, 0.5};
-  const double s = kRho * kG;
-  for (double kr : {0.2, 0.5, 0.8, 1.25, 2.0}) {
-    const FrequencyResult r = solver.solveFrequency(std::sqrt(kr * kG), headings);
-    const std::vector<CVec6> fixed(headings.size(), CVec6::Zero());
-    const std::vector<CVec6> xi = floatingMotions(r, body.mass, body.stiffness);
-    const std::vector<Eigen::Vector2d> far_fixed = solver.farFieldDrift(r, fixed), far = solver.farFieldDrift(r, xi);
-    const MiddleFieldDrift::Field field = mf.field(r);
-    const std::vector<Vec3> mid_fixed = mf.drift(field, fixed), mid = mf.drift(field, xi);
-    for (std::size_t h = 0; h < headings.size(); ++h) {
-      const double scale_fixed = far_fixed[h].norm();
-      const double err_fixed = (mid_fixed[h].head<2>() - far_fixed[h]).norm() / scale_fixed;
-      // The floating body hardly drifts in long waves: relative to the fixed body's drift there.
-      const double scale = std::max(far[h].norm(), scale_fixed);
-      const double err = (mid[h].head<2>() - far[h]).norm() / scale;
-      std::cout << "cylinder 1 beta " << headings[h] << " kR " << kr << " |pitch| " << std::abs(xi[h][4])
-                << ": fixed far " << far_fixed[h].x() / s << " mid " << mid_fixed[h].x() / s << " ("
-                << 100 * err_fixed << " %); floating far " << far[h].x() / s << " mid " << mid[h].x() / s << " ("
-                << 100 * err << " %) rho g A^2 R\n";
-      EXPECT_LT(err_fixed, 0.03) << "fixed kR " << kr;
-      EXPECT_LT(err, 0.03) << "floating kR " << kr;
-    }
-  }
+  for (double kr : {0.2, 0.5, 0.8, 1.25, 2.0})
+    expectMiddleMatchesFar(body, mf, std::sqrt(kr * kG), {0.0, 0.5}, "cylinder 1, kR " + std::to_string(kr));
 }
 
 // Yaw: a box barge (L 2, B 1, T 0.5) turned 0.5 rad in yaw about the vertical through G, in waves
@@ -201,7 +251,7 @@ TEST(bemMiddleFieldDrift, IndependentOfTheControlSurface) {
 }
 
 // solveHydroDatabase with BemOptions::middle_field fills drift_middle_field (F_x, F_y, M_z) beside
-// the near and far fields, and the JSON and BEMIO (h5) files keep it; finite depth is refused.
+// the near and far fields, and the JSON and BEMIO (h5) files keep it; in finite depth too.
 TEST(bemMiddleFieldDrift, DatabaseHoldsTheMiddleField) {
   BemOptions o;
   o.omega = {std::sqrt(1.0 * kG)};
@@ -227,5 +277,5 @@ TEST(bemMiddleFieldDrift, DatabaseHoldsTheMiddleField) {
           << ext;
   }
   o.depth = 5.0;
-  EXPECT_THROW(validateBemOptions(o), Error);
+  EXPECT_NO_THROW(validateBemOptions(o));
 }

@@ -156,11 +156,13 @@ int run(const Options& o) {
   if (!o.qtf.empty()) {
     const std::size_t dot = o.qtf.find_last_of('.');
     const std::string ext = dot == std::string::npos ? "" : o.qtf.substr(dot);
-    if (ext != ".json" && ext != ".12d" && ext != ".dat")
-      throw Error("--qtf '" + o.qtf + "': the extension must be .json, .12d (WAMIT) or .dat (NEMOH)");
+    if (ext != ".json" && ext != ".12d" && ext != ".dat" && ext != ".h5" && ext != ".hdf5")
+      throw Error("--qtf '" + o.qtf + "': the extension must be .json, .12d (WAMIT), .dat (NEMOH) or .h5 (BEMIO)");
   }
   // ---- end slow drift ----
   HydroDatabase db;
+  DifferenceQtf qtf;
+  bool qtf_solved = false;  // by the database's own frequency loop (bem_qtf.h)
   if (launchedByMpi()) {  // the frequencies over the MPI ranks, rank 0 writes (bem_mpi.h)
 #ifdef BHYDRO_HAVE_MPI
     bool is_root = true;
@@ -170,6 +172,9 @@ int run(const Options& o) {
     throw Error("bhydro bem: started by an MPI launcher, but this bhydro was built without MPI "
                 "(install libopenmpi-dev and rebuild)");
 #endif
+  } else if (!o.qtf.empty()) {
+    db = bem::solveHydroDatabaseWithQtf(hull, b, qtf);
+    qtf_solved = true;
   } else {
     db = bem::solveHydroDatabase(hull, b);
   }
@@ -179,7 +184,7 @@ int run(const Options& o) {
   // ---- slow drift (branch slow-drift): the difference-frequency QTF of the same frequencies and
   // headings, freely floating with the database's RAOs when --mass is given (bem_qtf.h) ----
   if (!o.qtf.empty()) {
-    const DifferenceQtf qtf = bem::solveDifferenceQtf(hull, b, db.rao);
+    if (!qtf_solved) qtf = bem::solveDifferenceQtf(hull, b, db.rao);
     saveDifferenceQtf(qtf, o.qtf);
     if (!o.quiet) std::cerr << "bhydro: wrote " << o.qtf << " (difference-frequency QTF, " << qtf.omega.size() << " x "
                             << qtf.omega.size() << " frequencies, " << qtf.heading.size() << " headings)\n";
@@ -213,12 +218,12 @@ const bool registered = registerCommand(
        app.add_flag("--quiet", o->quiet, "No progress bar");
        // --- drift-fd (issue 12): middle-field drift ---
        app.add_flag("--middle-field", o->middle_field,
-                    "Also the middle-field (control-surface) drift F_x, F_y, M_z: drift_middle_field (infinite depth)");
+                    "Also the middle-field (control-surface) drift F_x, F_y, M_z: drift_middle_field (any depth)");
        // --- end drift-fd ---
        // ---- slow drift (branch slow-drift) ----
        app.add_option("--qtf", o->qtf,
                       "Also the difference-frequency QTF (near-field quadratic part, docs/theory-bem.md) to FILE.json, "
-                      "WAMIT FILE.12d or NEMOH FILE.dat; freely floating with --mass");
+                      "WAMIT FILE.12d, NEMOH FILE.dat or BEMIO FILE.h5 (the --out file itself: added to it); freely floating with --mass");
        // ---- end slow drift ----
        o->transform.addTo(app);
        return [o] { return run(*o); };

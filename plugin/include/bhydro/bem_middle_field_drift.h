@@ -20,7 +20,7 @@ namespace bhydro::bem {
 // vertical, from z = -depth to the calm water z = 0, closed by the disc z = -depth.
 struct ControlSurfaceDef {
   double radius = 0.0;  // m, R_c; 0: 1.5 times the hull's largest horizontal distance from the axis
-  double depth = 0.0;   // m, D; 0: the draft plus the clearance (R_c - that largest distance)
+  double depth = 0.0;   // m, D; 0: the draft plus the clearance (R_c - that largest distance), at most the sea depth
   int azimuthal = 72;   // points around (trapezoid rule, spectrally accurate in the azimuth)
   int vertical = 16;    // Gauss-Legendre points on the side, z in [-D, 0]
   int radial = 12;      // Gauss-Legendre points on the disc's radius
@@ -31,7 +31,8 @@ struct ControlSurfaceDef {
 //   4 pi phi(x) = int_S [phi(xi) dG(x, xi)/dn_xi - (dphi/dn)(xi) G(x, xi)] dS,
 // and its x-gradient (docs/theory-bem.md, eq. (8.1)). phi and vn are N x C (columns of panel
 // potentials and normal velocities at frequency omega); potential is P x C, velocity[c] is P x 3.
-// Infinite depth only (throws otherwise). Points must lie in the fluid, not on the hull.
+// Any depth: in finite depth with the finite-depth Green function (its second derivatives by
+// central differences, docs/theory-bem.md, sec. 8.3). Points must lie in the fluid, not on the hull.
 struct FieldValues {
   Eigen::MatrixXcd potential;
   std::vector<Eigen::MatrixXcd> velocity;
@@ -48,8 +49,9 @@ FieldValues fieldValues(const BemSolver& solver, double omega, const std::vector
 // moving hull adds no momentum flux).
 class MiddleFieldDrift {
  public:
-  // Throws bhydro::Error when the control surface does not enclose the hull (radius or depth)
-  // or the water is of finite depth.
+  // Throws bhydro::Error when the control surface does not enclose the hull (radius or depth) or
+  // reaches below the sea bed. In finite depth the default depth is clamped to the bed, where the
+  // disc is dropped (it carries no horizontal momentum flux there).
   MiddleFieldDrift(const BemSolver& solver, const ControlSurfaceDef& def = {});
   double radius() const { return radius_; }
   double depth() const { return depth_; }

@@ -34,7 +34,18 @@ DifferenceQtf loadWamit12d(const std::string& path, const Wamit12dOptions& optio
 void saveNemohQtf(const DifferenceQtf& qtf, const std::string& path);
 DifferenceQtf loadNemohQtf(const std::string& path, double density = kDefaultDensity, double gravity = kDefaultGravity);
 
-// By extension: .json, .12d (WAMIT, ULEN 1), .dat (NEMOH).
+// ---- WEC-Sim BEMIO HDF5 (docs/file-formats.md, "QTF in BEMIO"): the layout WEC-Sim's
+// writeBEMIOH5.m writes and its body class reads, /body1/hydro_coeffs/excitation/QTF1/Diff<dof>/
+// {PER_i, BETA_i, BETA_j, Re_F_ij, Im_F_ij, PHS_F_ij}, the N x N matrix flattened column-major,
+// dimensional, the first heading (WEC-Sim holds one); Sum<dof> as zeros; every heading exactly in
+// /bullet_hydro/qtf. Saving adds the QTF to an existing BEMIO database file (`bhydro bem --out
+// F.h5 --qtf F.h5`; refused when it holds a QTF already), or else creates a file of the QTF alone.
+// Loading prefers /bullet_hydro/qtf, else reads the Diff groups (one heading, the frequencies
+// 2 pi / PER_i sorted increasing). ----
+void saveDifferenceQtfBemio(const DifferenceQtf& qtf, const std::string& path);
+DifferenceQtf loadDifferenceQtfBemio(const std::string& path);
+
+// By extension: .json, .12d (WAMIT, ULEN 1), .dat (NEMOH), .h5 / .hdf5 (BEMIO).
 DifferenceQtf loadDifferenceQtf(const std::string& path);
 void saveDifferenceQtf(const DifferenceQtf& qtf, const std::string& path);
 

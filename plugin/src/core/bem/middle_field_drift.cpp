@@ -4,11 +4,15 @@
 // amplitudes a, b (time factor exp(-i w t)) have mean(Re(a e^{-iwt}) Re(b e^{-iwt})) = Re(a conj b) / 2.
 #include "bhydro/bem_middle_field_drift.h"
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <sstream>
 
 #include "bhydro/bem_green_function.h"
+#include "bhydro/bem_green_function_finite_depth.h"
 #include "bhydro/error.h"
+#include "bhydro/waves.h"
 #include "quadrature.h"
 #include "triangle_rules.h"
 
@@ -77,6 +81,55 @@ Kernels kernels(const Vec3& x, const Vec3& xi, const Vec3& n, double K) {
   return k;
 }
 
+// The same kernels in water of depth h, G = 1/r + 1/r1 + 1/r2 + W (bem_green_function_finite_depth.h;
+// Chen 2007 works with the finite-depth Green function alike). The Rankine terms and their
+// derivatives are analytic (1/r2 the image in the bed, seen from xi through the same mirrored
+// normal as 1/r1). W's gradients in x and its source-depth derivative W_zeta come from the
+// table; the second derivatives that grad_x dG/dn_xi needs,
+//   grad_x dW/dn_xi = -n_x grad_x W_x - n_y grad_x W_y + n_z grad_x W_zeta,
+// by central differences of those first derivatives (step 1e-5 h: truncation ~1e-10, round-off
+// ~1e-11 of W's scale), one-sided of second order where x is within a step of the free surface
+// or the bed.
+Kernels kernelsFiniteDepth(const Vec3& x, const Vec3& xi, const Vec3& n, const FiniteDepthGreenFunction& fd) {
+  Kernels k;
+  const double h = fd.depth();
+  const Vec3 d = x - xi;
+  const double r = d.norm(), r3 = r * r * r, r5 = r3 * r * r;
+  const Vec3 d1(d.x(), d.y(), x.z() + xi.z()), d2(d.x(), d.y(), x.z() + xi.z() + 2.0 * h);
+  const double r1 = d1.norm(), r13 = r1 * r1 * r1, r15 = r13 * r1 * r1;
+  const double r2 = d2.norm(), r23 = r2 * r2 * r2, r25 = r23 * r2 * r2;
+  const Vec3 n_image(n.x(), n.y(), -n.z());
+  k.g = 1.0 / r + 1.0 / r1 + 1.0 / r2;
+  k.grad_g = (-d / r3 - d1 / r13 - d2 / r23).cast<Complex>();
+  k.dgdn = n.dot(d) / r3 + n_image.dot(d1) / r13 + n_image.dot(d2) / r23;
+  k.grad_dgdn = (n / r3 - 3.0 * n.dot(d) * d / r5 + n_image / r13 - 3.0 * n_image.dot(d1) * d1 / r15 + n_image / r23 -
+                 3.0 * n_image.dot(d2) * d2 / r25)
+                    .cast<Complex>();
+  const FiniteDepthWaveGreen w = fd.waveGreen(x, xi);
+  const CVec3 grad_w(w.grad[0], w.grad[1], w.grad[2]);
+  const CVec3 n_wave(-n.x(), -n.y(), n.z());  // grad_xi W = (-W_x, -W_y, W_zeta)
+  k.g += w.g;
+  k.grad_g += grad_w;
+  k.dgdn += n_wave[0] * w.grad[0] + n_wave[1] * w.grad[1] + n_wave[2] * w.dzeta;
+  // The x-derivatives of q = n_wave . (W_x, W_y, W_zeta), direction by direction.
+  const double step = 1e-5 * h;
+  auto q = [&](const FiniteDepthWaveGreen& v) { return n_wave[0] * v.grad[0] + n_wave[1] * v.grad[1] + n_wave[2] * v.dzeta; };
+  const Complex q0 = q(w);
+  for (int c = 0; c < 3; ++c) {
+    Vec3 e = Vec3::Zero();
+    e[c] = step;
+    if (c < 2 || (x.z() + step <= 0.0 && x.z() - step >= -h)) {
+      k.grad_dgdn[c] += (q(fd.waveGreen(x + e, xi)) - q(fd.waveGreen(x - e, xi))) / (2.0 * step);
+    } else {
+      // One-sided into the water: f' = +-(3 f(0) - 4 f(-+s) + f(-+2s)) / (2s).
+      const double s = x.z() + step > 0.0 ? 1.0 : -1.0;
+      k.grad_dgdn[c] += s * (3.0 * q0 - 4.0 * q(fd.waveGreen(x - s * e, xi)) + q(fd.waveGreen(x - 2.0 * s * e, xi))) /
+                        (2.0 * step);
+    }
+  }
+  return k;
+}
+
 // The triangle rule for panel j seen from x: 6 points within 4 panel sizes, 3 within 10, else
 // the centroid (the kernels are smooth there; the error falls as (size / distance)^2 or faster).
 template <class F>
@@ -96,32 +149,34 @@ void forEachQuadraturePoint(const PanelMesh& m, std::size_t j, const Vec3& x, F&
     f(rule[q].l0 * v[0] + rule[q].l1 * v[1] + rule[q].l2 * v[2], rule[q].w * m.area[j]);
 }
 
-void requireInfiniteDepth(const BemSolver& solver, const char* what) {
-  if (std::isfinite(solver.options().depth)) {
-    std::ostringstream s;
-    s << "bem: " << what << ": infinite depth only (depth = " << solver.options().depth << " m)";
-    throw Error(s.str());
-  }
-}
-
-// The incident wave's potential and velocity at x (deep water, unit amplitude):
-// phi_I = -(i g / w) e^{Kz} e^{iK(x cos b + y sin b)}, grad phi_I = phi_I (iK cos b, iK sin b, K).
-void incident(const Vec3& x, double omega, double K, double g, double beta, Complex& phi, CVec3& u) {
+// The incident wave's potential and velocity at x (unit amplitude): in deep water
+// phi_I = -(i g / w) e^{Kz} e^{iK(x cos b + y sin b)}, grad phi_I = phi_I (iK cos b, iK sin b, K);
+// in depth h (k tanh kh = K) phi_I = -(i g / w) cosh k(z+h) / cosh kh e^{ik(x cos b + y sin b)},
+// grad phi_I = phi_I (ik cos b, ik sin b, k tanh k(z+h)) (docs/conventions.md; the profile written
+// without overflow for large kh, as BemSolver::incidentPotential).
+void incident(const Vec3& x, double omega, double k, double depth, double g, double beta, Complex& phi, CVec3& u) {
   const double cb = std::cos(beta), sb = std::sin(beta);
-  phi = Complex(0.0, -g / omega) * std::exp(K * x.z()) * std::exp(Complex(0.0, K * (x.x() * cb + x.y() * sb)));
-  u = CVec3(Complex(0.0, K * cb) * phi, Complex(0.0, K * sb) * phi, K * phi);
+  const bool finite = std::isfinite(depth);
+  const double profile = finite ? std::exp(k * x.z()) * (1.0 + std::exp(-2.0 * k * (x.z() + depth))) /
+                                      (1.0 + std::exp(-2.0 * k * depth))
+                                : std::exp(k * x.z());
+  const double kz = finite ? k * std::tanh(k * (x.z() + depth)) : k;
+  phi = Complex(0.0, -g / omega) * profile * std::exp(Complex(0.0, k * (x.x() * cb + x.y() * sb)));
+  u = CVec3(Complex(0.0, k * cb) * phi, Complex(0.0, k * sb) * phi, kz * phi);
 }
 
 }  // namespace
 
 FieldValues fieldValues(const BemSolver& solver, double omega, const std::vector<Vec3>& points,
                         const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& vn) {
-  requireInfiniteDepth(solver, "field values");
   const PanelMesh& m = solver.panels();
   const std::size_t n = m.count(), np = points.size();
   if (std::size_t(phi.rows()) != n || std::size_t(vn.rows()) != n || phi.cols() != vn.cols())
     throw Error("bem: field values: phi and vn must be N x C with N the panel count");
-  const double K = omega * omega / solver.options().gravity;
+  const double K = omega * omega / solver.options().gravity, depth = solver.options().depth;
+  // Finite depth: the Green function's table of this frequency, once for all points.
+  std::optional<FiniteDepthGreenFunction> finite;
+  if (std::isfinite(depth)) finite.emplace(K, depth);
   const Eigen::Index nc = phi.cols();
   FieldValues out;
   out.potential = Eigen::MatrixXcd::Zero(Eigen::Index(np), nc);
@@ -135,7 +190,7 @@ FieldValues fieldValues(const BemSolver& solver, double omega, const std::vector
     for (std::size_t j = 0; j < n; ++j) {
       Eigen::Matrix<Complex, 4, 1> a = Eigen::Matrix<Complex, 4, 1>::Zero(), b = a;
       forEachQuadraturePoint(m, j, x, [&](const Vec3& xi, double w) {
-        const Kernels k = kernels(x, xi, m.normal[j], K);
+        const Kernels k = finite ? kernelsFiniteDepth(x, xi, m.normal[j], *finite) : kernels(x, xi, m.normal[j], K);
         a[0] += w * k.dgdn;
         a.tail<3>() += w * k.grad_dgdn;
         b[0] += w * k.g;
@@ -153,8 +208,8 @@ FieldValues fieldValues(const BemSolver& solver, double omega, const std::vector
 }
 
 MiddleFieldDrift::MiddleFieldDrift(const BemSolver& solver, const ControlSurfaceDef& def) : solver_(&solver) {
-  requireInfiniteDepth(solver, "middle-field drift");
   const PanelMesh& m = solver.panels();
+  const double sea_depth = solver.options().depth;  // infinite, or the bed at z = -h
   const Vec3 c = solver.options().reference_point;
   double r_max = 0.0, draft = 0.0;
   for (const auto& tri : m.vertices)
@@ -163,15 +218,21 @@ MiddleFieldDrift::MiddleFieldDrift(const BemSolver& solver, const ControlSurface
       draft = std::max(draft, -v.z());
     }
   radius_ = def.radius > 0.0 ? def.radius : 1.5 * r_max;
-  depth_ = def.depth > 0.0 ? def.depth : draft + (radius_ - r_max);
-  if (!(radius_ > r_max) || !(depth_ > draft) || def.azimuthal < 8 || def.vertical < 2 || def.radial < 2) {
+  // In finite depth the side reaches at most the bed. There the disc is the bed itself, where
+  // u . n = 0 and n_h = 0: it carries no horizontal momentum or yaw moment and is left out (the
+  // control surface may then stop at the bed even when the hull stands on it).
+  depth_ = def.depth > 0.0 ? def.depth : std::min(draft + (radius_ - r_max), sea_depth);
+  const bool to_bed = std::isfinite(sea_depth) && depth_ >= sea_depth * (1.0 - 1e-12);
+  if (!(radius_ > r_max) || !(depth_ > draft || to_bed) || depth_ > sea_depth * (1.0 + 1e-12) || def.azimuthal < 8 ||
+      def.vertical < 2 || def.radial < 2) {
     std::ostringstream s;
     s << "bem: middle-field drift: the control surface (radius " << radius_ << " m, depth " << depth_
       << " m, " << def.azimuthal << " x " << def.vertical << " x " << def.radial
       << " points) must enclose the hull (largest horizontal distance from the reference point " << r_max
-      << " m, draft " << draft << " m) with at least 8 x 2 x 2 points";
+      << " m, draft " << draft << " m) within the water (depth " << sea_depth << " m) with at least 8 x 2 x 2 points";
     throw Error(s.str());
   }
+  if (to_bed) depth_ = sea_depth;
   const detail::GaussRule gz = detail::gaussLegendre(def.vertical), gr = detail::gaussLegendre(def.radial);
   const double dtheta = 2.0 * kPi / def.azimuthal;
   for (int t = 0; t < def.azimuthal; ++t) {
@@ -182,8 +243,8 @@ MiddleFieldDrift::MiddleFieldDrift(const BemSolver& solver, const ControlSurface
       normals_.push_back(Vec3(ct, st, 0.0));
       weights_.push_back(radius_ * dtheta * 0.5 * depth_ * gz.w[q]);
     }
-    // Disc z = -D: n = -e_z, dS = r dr dtheta.
-    for (int q = 0; q < def.radial; ++q) {
+    // Disc z = -D: n = -e_z, dS = r dr dtheta (none on the bed).
+    for (int q = 0; q < (to_bed ? 0 : def.radial); ++q) {
       const double r = 0.5 * radius_ * (1.0 + gr.x[q]);
       points_.push_back(Vec3(c.x() + r * ct, c.y() + r * st, -depth_));
       normals_.push_back(Vec3(0.0, 0.0, -1.0));
@@ -217,7 +278,8 @@ std::vector<Vec3> MiddleFieldDrift::drift(const Field& field, const std::vector<
   const std::size_t nh = field.headings.size();
   if (xi.size() != nh) throw Error("bem: middle-field drift: one motion vector per heading is needed");
   const BemOptions& o = solver_->options();
-  const double w = field.omega, K = w * w / o.gravity, rho = o.density, g = o.gravity;
+  const double w = field.omega, rho = o.density, g = o.gravity;
+  const double k = std::isfinite(o.depth) ? solveDispersion(w, o.depth, g) : w * w / g;  // the incident wavenumber
   const Vec3 ref = o.reference_point;
   const FieldValues& f = field.values;
   std::vector<Vec3> out(nh, Vec3::Zero());
@@ -236,7 +298,7 @@ std::vector<Vec3> MiddleFieldDrift::drift(const Field& field, const std::vector<
       const Vec3& nn = normals_[p];
       Complex phi_i;
       CVec3 u_i;
-      incident(x, w, K, g, field.headings[h], phi_i, u_i);
+      incident(x, w, k, o.depth, g, field.headings[h], phi_i, u_i);
       const CVec3 u_d = vel.row(Eigen::Index(p)).transpose();
       const double rx = x.x() - ref.x(), ry = x.y() - ref.y();
       const double r_cross_n = rx * nn.y() - ry * nn.x();

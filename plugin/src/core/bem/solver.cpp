@@ -34,6 +34,7 @@
 #include "bhydro/limits.h"
 #include "bhydro/waves.h"
 #include "bhydro/wetted_surface.h"
+#include "database_hooks.h"
 #include "dense_lu.h"
 #include "fast_solver.h"
 #include "frequency_parallel.h"
@@ -382,11 +383,6 @@ void validateBemOptions(const BemOptions& o) {
   if (!(o.depth == kInfiniteDepth) && !(o.depth > 0.0 && std::isfinite(o.depth))) {
     std::ostringstream os;
     os << "bem: water depth " << o.depth << " m must be positive and finite, or infinite (inf)";
-    throw Error(os.str());
-  }
-  if (o.middle_field && std::isfinite(o.depth)) {
-    std::ostringstream os;
-    os << "bem: the middle-field drift needs infinite depth, got depth " << o.depth << " m";
     throw Error(os.str());
   }
   if (o.omega.empty()) throw Error("bem: the frequency list is empty");
@@ -1046,6 +1042,11 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o) 
 }
 
 HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, PanelVelocityTable* velocities) {
+  return detail::solveHydroDatabase(hull, o, velocities, detail::DatabaseHooks{});
+}
+
+HydroDatabase detail::solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, PanelVelocityTable* velocities,
+                                         const DatabaseHooks& hooks) {
   validateBemOptions(o);
   std::vector<WaterlineSegment> waterline;
   const TriangleMesh wet = immersedMesh(hull, &waterline);
@@ -1091,7 +1092,8 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
               << solver.panels().count() << " panels\n";
   // Near-field drift (docs/theory-bem.md, sec. 8): gradient stencils and waterline, once.
   std::unique_ptr<NearFieldDrift> near_field;
-  if (o.drift && nh > 0) near_field = std::make_unique<NearFieldDrift>(solver);
+  const bool drift = o.drift && nh > 0;
+  if (drift || hooks.frequency) near_field = std::make_unique<NearFieldDrift>(solver);
   // Middle-field drift (docs/theory-bem.md, sec. 8.3): the control surface's points, once.
   std::unique_ptr<MiddleFieldDrift> middle_field;
   if (o.drift && o.middle_field && nh > 0) middle_field = std::make_unique<MiddleFieldDrift>(solver);
@@ -1143,6 +1145,7 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
   }
   if (!finite_depth) (void)waveTerms(1.0, 1.0);
   if (!o.reference_path) solver.prepareAssembly();
+  if (hooks.prepared) hooks.prepared(solver);
   std::mutex progress_mutex;
   // The reference path solves one frequency after the other, as before frequencies ran in parallel.
   const std::size_t threads = o.reference_path ? 1 : detail::concurrentFrequencies(nw, solver.panels().count());
@@ -1164,11 +1167,15 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       const Eigen::FullPivLU<Eigen::Matrix<Complex, 6, 6>> lu(Z);
       for (std::size_t h = 0; h < nh; ++h) db.rao[h][w] = lu.solve(db.excitation[h][w]);
     }
-    if (o.drift && nh > 0) {
-      // Freely floating when the RAOs are known, fixed otherwise.
-      std::vector<CVec6> xi(nh, CVec6::Zero());
-      if (rao)
-        for (std::size_t h = 0; h < nh; ++h) xi[h] = db.rao[h][w];
+    // Freely floating when the RAOs are known, fixed otherwise.
+    std::vector<CVec6> xi(nh, CVec6::Zero());
+    if (rao)
+      for (std::size_t h = 0; h < nh; ++h) xi[h] = db.rao[h][w];
+    // The panel velocities, once for the near-field drift and the hooks (the QTF).
+    std::unique_ptr<const PanelVelocities> vel;
+    if (near_field) vel = std::make_unique<const PanelVelocities>(panelVelocities(solver, near_field->gradient(), r));
+    if (hooks.frequency) hooks.frequency(w, r, *vel, xi);
+    if (drift) {
       // Far-field drift (Maruo's formula with the Kochin function of the depth, docs/theory-bem.md,
       // sec. 6) and Newman's yaw moment (sec. 6.1): F_x, F_y and M_z (the others are left at zero).
       {
@@ -1182,8 +1189,7 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
       }
       // Near-field drift, all six components, same motions (rotation term with the first-order
       // force M x'' - external forces from the options), in any depth.
-      const PanelVelocities vel = panelVelocities(solver, near_field->gradient(), r);
-      for (std::size_t h = 0; h < nh; ++h) db.drift_near_field[h][w] = near_field->drift(r, vel, h, xi[h]).total();
+      for (std::size_t h = 0; h < nh; ++h) db.drift_near_field[h][w] = near_field->drift(r, *vel, h, xi[h]).total();
       if (middle_field) {
         const std::vector<Vec3> m = middle_field->drift(r, xi);
         for (std::size_t h = 0; h < nh; ++h) {
@@ -1208,6 +1214,7 @@ HydroDatabase solveHydroDatabase(const TriangleMesh& hull, const BemOptions& o, 
     const std::lock_guard<std::mutex> lock(progress_mutex);
     progress.step(what.str());
   });
+  if (hooks.finished) hooks.finished();
   db.validate();
   return db;
 }

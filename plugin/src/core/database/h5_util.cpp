@@ -69,8 +69,8 @@ File::File(const std::string& path, Mode mode) : path_(path) {
     if (id_ < 0) throw Error("cannot create HDF5 file '" + path + "'");
   } else {
     if (!isHdf5File(path)) throw Error("'" + path + "' is not an HDF5 file (no HDF5 signature)");
-    id_ = H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-    if (id_ < 0) throw Error("cannot open HDF5 file '" + path + "'");
+    id_ = H5Fopen(path.c_str(), mode == Mode::kAppend ? H5F_ACC_RDWR : H5F_ACC_RDONLY, H5P_DEFAULT);
+    if (id_ < 0) throw Error("cannot open HDF5 file '" + path + "'" + (mode == Mode::kAppend ? " for writing" : ""));
   }
 }
 

@@ -11,7 +11,7 @@ namespace bhydro::h5 {
 
 class File {
  public:
-  enum class Mode { kCreate, kRead };
+  enum class Mode { kCreate, kRead, kAppend };  // kAppend: an existing file, read and written
   File(const std::string& path, Mode mode);
   ~File();
   File(const File&) = delete;

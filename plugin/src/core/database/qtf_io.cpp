@@ -328,7 +328,8 @@ DifferenceQtf loadDifferenceQtf(const std::string& path) {
   }
   if (ext == ".12d") return loadWamit12d(path);
   if (ext == ".dat") return loadNemohQtf(path);
-  throw Error("QTF file '" + path + "': unknown extension '" + ext + "' (.json, WAMIT .12d or NEMOH .dat)");
+  if (ext == ".h5" || ext == ".hdf5") return loadDifferenceQtfBemio(path);
+  throw Error("QTF file '" + path + "': unknown extension '" + ext + "' (.json, WAMIT .12d, NEMOH .dat or BEMIO .h5)");
 }
 
 void saveDifferenceQtf(const DifferenceQtf& q, const std::string& path) {
@@ -341,7 +342,8 @@ void saveDifferenceQtf(const DifferenceQtf& q, const std::string& path) {
   }
   if (ext == ".12d") return saveWamit12d(q, path);
   if (ext == ".dat") return saveNemohQtf(q, path);
-  throw Error("QTF file '" + path + "': unknown extension '" + ext + "' (.json, WAMIT .12d or NEMOH .dat)");
+  if (ext == ".h5" || ext == ".hdf5") return saveDifferenceQtfBemio(q, path);
+  throw Error("QTF file '" + path + "': unknown extension '" + ext + "' (.json, WAMIT .12d, NEMOH .dat or BEMIO .h5)");
 }
 
 }  // namespace bhydro
