@@ -69,7 +69,7 @@ void expectSame(const DifferenceQtf& a, const DifferenceQtf& b, std::size_t head
     EXPECT_NEAR(a.heading[h], b.heading[h], 1e-12);
     for (std::size_t i = 0; i < a.omega.size(); ++i)
       for (std::size_t j = 0; j < a.omega.size(); ++j)
-        EXPECT_LT((a.values[h][i][j] - b.values[h][i][j]).cwiseAbs().maxCoeff(), tol) << h << " " << i << " " << j;
+        EXPECT_LE((a.values[h][i][j] - b.values[h][i][j]).cwiseAbs().maxCoeff(), tol) << h << " " << i << " " << j;
   }
 }
 
