@@ -6,6 +6,8 @@
 //   0  solveHydroDatabase: the 50 first-order solves, RAOs, far- and near-field drift (bhydro bem)
 //   1  solveHydroDatabaseWithQtf: the same and the QTF from the same solves (bhydro bem --qtf)
 //   2  solveDifferenceQtf alone: its own 50 solves and the pairs (the RAOs given)
+//   3  solveHydroDatabase without the drift (BemOptions::drift off): the 50 first-order solves
+//      and RAOs alone, the target's baseline
 // Counter `qtf_pairs_s`: the pair sums alone (DifferenceQtfBuilder::finish). Threads: set
 // OMP_NUM_THREADS (the figures in docs/performance-bem.md use 2).
 #include <benchmark/benchmark.h>
@@ -44,15 +46,16 @@ bem::BemOptions qtfOptions(const TriangleMesh& hull) {
 
 void BM_QtfCost(benchmark::State& state) {
   const TriangleMesh hull = qtfCylinder();
-  const bem::BemOptions o = qtfOptions(hull);
+  bem::BemOptions o = qtfOptions(hull);
   (void)bem::waveTerms(1.0, 1.0);  // tables built outside the timing
   const int mode = int(state.range(0));
   const HydroDatabase raos = mode == 2 ? bem::solveHydroDatabase(hull, o) : HydroDatabase{};
   double pairs = 0.0;
+  if (mode == 3) o.drift = false;
   for (auto _ : state) {
-    if (mode == 0) {
+    if (mode == 0 || mode == 3) {
       const HydroDatabase db = bem::solveHydroDatabase(hull, o);
-      benchmark::DoNotOptimize(db.drift_near_field[0][0][0]);
+      benchmark::DoNotOptimize(db.added_mass[0](0, 0));
     } else if (mode == 1) {
       DifferenceQtf q;
       const HydroDatabase db = bem::solveHydroDatabaseWithQtf(hull, o, q);
@@ -79,6 +82,6 @@ void BM_QtfCost(benchmark::State& state) {
   state.counters["qtf_pairs_s"] = pairs;
   state.counters["frequencies"] = double(o.omega.size());
 }
-BENCHMARK(BM_QtfCost)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
+BENCHMARK(BM_QtfCost)->Arg(3)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond)->UseRealTime()->MeasureProcessCPUTime();
 
 }  // namespace
