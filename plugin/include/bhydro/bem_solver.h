@@ -85,8 +85,8 @@ struct BemOptions {
   // field (pressure integration, 6 components; bem_near_field_drift.h) into drift_near_field.
   bool drift = true;
   // With drift, also the middle-field (control-surface) F_x, F_y, M_z into
-  // HydroDatabase::drift_middle_field (bem_middle_field_drift.h, default control surface; infinite
-  // depth only). Costs about 2000 N Green function evaluations per frequency.
+  // HydroDatabase::drift_middle_field (bem_middle_field_drift.h, default control surface; any
+  // depth). Costs about 2000 N Green function evaluations per frequency, 7 times that in finite depth.
   bool middle_field = false;
   // Use the planar symmetries of the immersed hull when present (detectSymmetry): the same
   // results (to round-off) in a half or a quarter of the assembly and an eighth or a sixteenth of
