@@ -121,8 +121,8 @@ TEST(bemMiddleFieldDrift, FieldVelocityIsTheGradientOfThePotential) {
 }
 
 // The same in water of depth 2 (the finite-depth Green function, its second derivatives by
-// differences), at a point in the water and one on the calm water (one-sided in z there); a
-// control surface below the bed is refused.
+// differences), at a point near the free surface and one near the bed; a control surface below
+// the bed is refused.
 TEST(bemMiddleFieldDrift, FiniteDepthFieldVelocityIsTheGradientOfThePotential) {
   BemOptions o;
   o.depth = 2.0;
@@ -148,7 +148,7 @@ TEST(bemMiddleFieldDrift, FiniteDepthSeedCylinderMatchesFarField) {
   const BemSolver& solver = body.solver;
   ControlSurfaceDef cs;
   cs.depth = depth;  // to the bed: no disc
-  cs.azimuthal = 36;  // coarser than the default 72 x 16: the finite-depth kernel costs 7 evaluations
+  cs.azimuthal = 36;  // coarser than the default 72 x 16: the finite-depth kernel costs 4 evaluations
   cs.vertical = 10;
   const MiddleFieldDrift mf(solver, cs);
   EXPECT_EQ(mf.depth(), depth);

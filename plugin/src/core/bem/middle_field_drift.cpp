@@ -87,9 +87,8 @@ Kernels kernels(const Vec3& x, const Vec3& xi, const Vec3& n, double K) {
 // normal as 1/r1). W's gradients in x and its source-depth derivative W_zeta come from the
 // table; the second derivatives that grad_x dG/dn_xi needs,
 //   grad_x dW/dn_xi = -n_x grad_x W_x - n_y grad_x W_y + n_z grad_x W_zeta,
-// by central differences of those first derivatives (step 1e-5 h: truncation ~1e-10, round-off
-// ~1e-11 of W's scale), one-sided of second order where x is within a step of the free surface
-// or the bed.
+// by forward differences of those first derivatives into the water (step 1e-7 h: truncation
+// ~1e-7, round-off ~1e-9 of W's scale; W is smooth off the source).
 Kernels kernelsFiniteDepth(const Vec3& x, const Vec3& xi, const Vec3& n, const FiniteDepthGreenFunction& fd) {
   Kernels k;
   const double h = fd.depth();
@@ -111,21 +110,16 @@ Kernels kernelsFiniteDepth(const Vec3& x, const Vec3& xi, const Vec3& n, const F
   k.g += w.g;
   k.grad_g += grad_w;
   k.dgdn += n_wave[0] * w.grad[0] + n_wave[1] * w.grad[1] + n_wave[2] * w.dzeta;
-  // The x-derivatives of q = n_wave . (W_x, W_y, W_zeta), direction by direction.
-  const double step = 1e-5 * h;
+  // The x-derivatives of q = n_wave . (W_x, W_y, W_zeta) by forward differences, direction by
+  // direction (downwards in z, upwards on the bed): four evaluations of W in all.
+  const double step = 1e-7 * h;
   auto q = [&](const FiniteDepthWaveGreen& v) { return n_wave[0] * v.grad[0] + n_wave[1] * v.grad[1] + n_wave[2] * v.dzeta; };
   const Complex q0 = q(w);
   for (int c = 0; c < 3; ++c) {
+    const double s = c < 2 || x.z() - step < -h ? step : -step;
     Vec3 e = Vec3::Zero();
-    e[c] = step;
-    if (c < 2 || (x.z() + step <= 0.0 && x.z() - step >= -h)) {
-      k.grad_dgdn[c] += (q(fd.waveGreen(x + e, xi)) - q(fd.waveGreen(x - e, xi))) / (2.0 * step);
-    } else {
-      // One-sided into the water: f' = +-(3 f(0) - 4 f(-+s) + f(-+2s)) / (2s).
-      const double s = x.z() + step > 0.0 ? 1.0 : -1.0;
-      k.grad_dgdn[c] += s * (3.0 * q0 - 4.0 * q(fd.waveGreen(x - s * e, xi)) + q(fd.waveGreen(x - 2.0 * s * e, xi))) /
-                        (2.0 * step);
-    }
+    e[c] = s;
+    k.grad_dgdn[c] += (q(fd.waveGreen(x + e, xi)) - q0) / s;
   }
   return k;
 }
