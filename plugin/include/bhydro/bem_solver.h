@@ -86,7 +86,7 @@ struct BemOptions {
   bool drift = true;
   // With drift, also the middle-field (control-surface) F_x, F_y, M_z into
   // HydroDatabase::drift_middle_field (bem_middle_field_drift.h, default control surface; any
-  // depth). Costs about 2000 N Green function evaluations per frequency, 7 times that in finite depth.
+  // depth). Costs about 2000 N Green function evaluations per frequency, 4 times that in finite depth.
   bool middle_field = false;
   // Use the planar symmetries of the immersed hull when present (detectSymmetry): the same
   // results (to round-off) in a half or a quarter of the assembly and an eighth or a sixteenth of
