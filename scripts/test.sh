@@ -1,35 +1,49 @@
 #!/usr/bin/env bash
 # The README's second command (and CI's, .ci/run): install what is missing, then three stages
-# (docs/development.md), each printed with its duration, and a final summary line:
-#   release  GCC Release build in build/ and the whole test suite
-#   asan     clang build with ASan + UBSan (and libFuzzer coverage) in build-asan/, and under it
-#            the tests of BHYDRO_ASAN_TESTS (LeakSanitizer suppressions: tests/lsan.supp)
-#   fuzz     the fuzz_* harnesses (built in build-asan/ too) run BHYDRO_FUZZ_SECONDS each on
-#            their seed corpus fuzz/corpus/NAME/
-# Environment: BHYDRO_STAGES (default "release": the asan and fuzz stages have not yet run green
-# end to end on this 2-core machine, see docs/development.md), BHYDRO_ASAN_TESTS ("reduced", the
-# default: the test programs of asan_programs below, which reach the project's own memory
-# handling; "all": the whole suite), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
+# (docs/development.md), each printed with its wall and CPU time, and a final summary line:
+#   release  GCC 12 Release build in build/ and the whole test suite
+#   asan     clang 14 build with ASan + UBSan (and libFuzzer coverage) in build-asan/: the second
+#            compiler and the sanitizers in one build; under it the tests of BHYDRO_ASAN_TESTS
+#            (LeakSanitizer suppressions: tests/lsan.supp)
+#   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
+#            each on their seed corpus fuzz/corpus/NAME/
+# Environment: BHYDRO_STAGES (default "release asan fuzz"), BHYDRO_ASAN_TESTS ("all", the
+# default: the whole suite; "reduced": the test programs of asan_programs below, which reach the
+# project's own memory handling), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-stages="${BHYDRO_STAGES:-release}"
+stages="${BHYDRO_STAGES:-release asan fuzz}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
-asan_tests="${BHYDRO_ASAN_TESTS:-reduced}"
+asan_tests="${BHYDRO_ASAN_TESTS:-all}"
 jobs="${BHYDRO_JOBS:-$(nproc)}"
 summary=()
 failed=0
 script_start=$SECONDS
 
 banner() { printf '\n==== bullet-hydro CI: %s\n' "$*"; }
-# run_stage NAME COMMAND...: runs it, records "NAME ok|FAILED (N s)" for the summary.
+# children_cpu_seconds: sets cpu_now to the user + sys CPU seconds of every child this shell has
+# waited for (bash's `times`, second line). Not through `$(...)`: a subshell has no children yet.
+children_cpu_seconds() {
+  local f; f="$(mktemp)"
+  times >"$f"
+  cpu_now="$(awk 'NR == 2 { s = 0; for (i = 1; i <= 2; ++i) { split($i, t, /[ms]/); s += t[1] * 60 + t[2] }
+                            printf "%d\n", s }' "$f")"
+  rm -f "$f"
+}
+# run_stage NAME COMMAND...: runs it, records "NAME ok|FAILED (N s, cpu N s)" for the summary:
+# wall time and the user + sys CPU time of the stage's processes (on a loaded machine the CPU
+# time, divided by the cores a step keeps busy, estimates the wall time on an idle one).
 # (Each command of a stage ends in `|| return 1`: set -e does not act inside a function called
 # from `||`.)
 run_stage() {
   local name="$1"; shift
-  local start=$SECONDS status=ok
+  local start=$SECONDS status=ok cpu_start
+  children_cpu_seconds; cpu_start=$cpu_now
   "$@" || { status=FAILED; failed=1; }
-  summary+=("$name $status ($((SECONDS - start)) s)")
-  banner "$name: $status in $((SECONDS - start)) s"
+  children_cpu_seconds
+  local cpu=$((cpu_now - cpu_start))
+  summary+=("$name $status ($((SECONDS - start)) s, cpu $cpu s)")
+  banner "$name: $status in $((SECONDS - start)) s (cpu $cpu s)"
 }
 
 release_stage() {
@@ -75,37 +89,57 @@ own_sanitizer_reports() {
          if ($0 ~ /plugin\/src\//) print head " at " $0; want = 0 }' "$1"
 }
 
+# fuzz_one HARNESS: runs one harness for fuzz_seconds on its seed corpus; its log is
+# fuzz-findings/NAME.log, its report (what the stage prints) fuzz-findings/NAME.report; the exit
+# status is non-zero on a finding.
+fuzz_one() {
+  local harness="$1" findings="$root/build-asan/fuzz-findings" status=0
+  local name; name="$(basename "$harness")"
+  local corpus="$root/fuzz/corpus/${name#fuzz_}" work="$root/build-asan/fuzz-corpus/${name#fuzz_}"
+  local log="$findings/$name.log" report="$findings/$name.report"
+  mkdir -p "$work"
+  local seeds=("$work"); [ -d "$corpus" ] && seeds+=("$corpus")
+  # The HDF5 and netCDF readers run in a child process (isolated_read.cpp); when the child
+  # crashes inside libhdf5, AddressSanitizer symbolises its report before the child ends,
+  # which took more than 10 s on a loaded machine: their limit is 30 s.
+  local timeout=10
+  case "$name" in fuzz_database_bemio|fuzz_database_capytaine) timeout=30 ;; esac
+  printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds" >"$report"
+  # New inputs go to the work folder (the first one), never into the repository's corpus; crash
+  # inputs to the findings folder (the working directory). One job each (-jobs/-workers unset).
+  if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" \
+          -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 "${seeds[@]}" 2>"$log"); then
+    status=1
+    tail -n 60 "$log" >>"$report"
+  fi
+  if [ -n "$(own_sanitizer_reports "$log")" ]; then
+    status=1
+    echo "$name: a sanitizer report in bullet-hydro's code, in a child process:" >>"$report"
+    own_sanitizer_reports "$log" >>"$report"
+  fi
+  { grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec' "$log" | tr '\n' ' ' || true; echo; } >>"$report"
+  return $status
+}
+
+# The harnesses run BHYDRO_JOBS at a time (each is one process on one core), their reports
+# printed in name order once all have ended.
 fuzz_stage() {
-  banner "fuzz: every fuzz_* harness for ${fuzz_seconds} s on its seed corpus (findings in build-asan/fuzz-findings/)"
+  banner "fuzz: every fuzz_* harness for ${fuzz_seconds} s on its seed corpus, ${jobs} at a time (findings in build-asan/fuzz-findings/)"
   cmake --build "$root/build-asan" -j"$jobs" --target fuzz_all || return 1
-  local findings="$root/build-asan/fuzz-findings" ok=0
+  local findings="$root/build-asan/fuzz-findings" ok=0 harness pid
   mkdir -p "$findings"
+  local harnesses=() pids=()
   for harness in "$root"/build-asan/fuzz/fuzz_*; do
-    [ -x "$harness" ] || continue
-    local name; name="$(basename "$harness")"
-    local corpus="$root/fuzz/corpus/${name#fuzz_}" work="$root/build-asan/fuzz-corpus/${name#fuzz_}"
-    mkdir -p "$work"
-    local seeds=("$work"); [ -d "$corpus" ] && seeds+=("$corpus")
-    # The HDF5 and netCDF readers run in a child process (isolated_read.cpp); when the child
-    # crashes inside libhdf5, AddressSanitizer symbolises its report before the child ends,
-    # which took more than 10 s on a loaded machine: their limit is 30 s.
-    local timeout=10
-    case "$name" in fuzz_database_bemio|fuzz_database_capytaine) timeout=30 ;; esac
-    printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds"
-    # New inputs go to the work folder (the first one), never into the repository's corpus.
-    if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" -timeout="$timeout" -rss_limit_mb=2048 \
-            -print_final_stats=1 "${seeds[@]}" 2>"$findings/$name.log"); then
-      ok=1
-      tail -n 60 "$findings/$name.log"
-    fi
-    if [ -n "$(own_sanitizer_reports "$findings/$name.log")" ]; then
-      ok=1
-      echo "$name: a sanitizer report in bullet-hydro's code, in a child process:"
-      own_sanitizer_reports "$findings/$name.log"
-    fi
-    grep -E '^stat::number_of_executed_units|^stat::average_exec_per_sec' "$findings/$name.log" | tr '\n' ' ' || true
-    echo
+    [ -x "$harness" ] && [ -f "$harness" ] && harnesses+=("$harness")
   done
+  [ ${#harnesses[@]} -gt 0 ] || { echo "no fuzz_* harness in build-asan/fuzz/"; return 1; }
+  for harness in "${harnesses[@]}"; do
+    while [ "$(jobs -rp | wc -l)" -ge "$jobs" ]; do sleep 1; done
+    fuzz_one "$harness" &
+    pids+=($!)
+  done
+  for pid in "${pids[@]}"; do wait "$pid" || ok=1; done
+  for harness in "${harnesses[@]}"; do cat "$findings/$(basename "$harness").report"; done
   return $ok
 }
 

@@ -15,6 +15,9 @@ set(BHYDRO_TEST_TIMEOUT 600)
 set(BHYDRO_DISCOVERY_TIMEOUT 60)
 set(BHYDRO_SANITIZER_ENV "")
 if(BHYDRO_SANITIZE)
+  # A test whose problem is too large for the instrumented build may take a smaller one under
+  # #ifdef BHYDRO_SANITIZED, saying so (docs/development.md lists them).
+  target_compile_definitions(bhydro_test_support PUBLIC BHYDRO_SANITIZED=1)
   set(BHYDRO_TEST_TIMEOUT 2400)
   set(BHYDRO_DISCOVERY_TIMEOUT 300)
   set(BHYDRO_SANITIZER_ENV
