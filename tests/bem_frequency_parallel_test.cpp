@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <stdexcept>
+#include <string>
 
 #include "../plugin/src/core/bem/frequency_parallel.h"
 #include "bhydro/bem_solver.h"
@@ -71,7 +72,35 @@ TEST(bemFrequencyParallel, FastPathEqualsReferencePath) {
 }
 
 #ifdef _OPENMP
-// solveHydroDatabase on two threads (frequencies in parallel) against one thread: every
+namespace {
+
+// Runs make() with OpenMP's thread count set to `threads`, then restores it.
+template <class Make>
+auto onThreads(int threads, Make make) {
+  const int saved = omp_get_max_threads();
+  omp_set_num_threads(threads);
+  auto result = make();
+  omp_set_num_threads(saved);
+  return result;
+}
+
+// Every coefficient and panel potential of one frequency, compared bit for bit.
+void expectSameFrequency(const FrequencyResult& a, const FrequencyResult& b, const std::string& what) {
+  EXPECT_TRUE(a.added_mass == b.added_mass) << what;
+  EXPECT_TRUE(a.damping == b.damping) << what;
+  EXPECT_TRUE(a.radiation_potential == b.radiation_potential) << what;
+  EXPECT_TRUE(a.diffraction_potential == b.diffraction_potential) << what;
+  ASSERT_EQ(a.diffraction.size(), b.diffraction.size()) << what;
+  for (std::size_t h = 0; h < a.diffraction.size(); ++h) {
+    EXPECT_TRUE(a.diffraction[h] == b.diffraction[h]) << what << ", heading " << h;
+    EXPECT_TRUE(a.froude_krylov[h] == b.froude_krylov[h]) << what << ", heading " << h;
+  }
+  EXPECT_EQ(a.iterations, b.iterations) << what;
+}
+
+}  // namespace
+
+// solveHydroDatabase on two and four threads (frequencies in parallel) against one thread: every
 // coefficient, RAO, drift force and panel velocity identical (EXPECT_EQ, no tolerance).
 TEST(bemFrequencyParallel, ParallelFrequenciesEqualOneThread) {
   TriangleMesh hull = makeSphere(1.0, 10, 20);
@@ -82,25 +111,90 @@ TEST(bemFrequencyParallel, ParallelFrequenciesEqualOneThread) {
   o.lid = true;
   o.reference_point = Vec3(0.013, -0.021, -0.2);
   o.mass.diagonal() << 2100.0, 2100.0, 2100.0, 400.0, 400.0, 500.0;
-  const int threads = omp_get_max_threads();
-  omp_set_num_threads(1);
-  PanelVelocityTable v1, v2;
-  const HydroDatabase one = solveHydroDatabase(hull, o, &v1);
-  omp_set_num_threads(2);
-  EXPECT_EQ(detail::concurrentFrequencies(o.omega.size(), 200), 2u);
-  const HydroDatabase two = solveHydroDatabase(hull, o, &v2);
-  omp_set_num_threads(threads);
-  ASSERT_EQ(one.added_mass.size(), o.omega.size());
-  for (std::size_t w = 0; w < o.omega.size(); ++w) {
-    EXPECT_EQ(one.added_mass[w], two.added_mass[w]) << "w index " << w;
-    EXPECT_EQ(one.damping[w], two.damping[w]) << "w index " << w;
-    EXPECT_EQ(v1.radiation_potential[w], v2.radiation_potential[w]) << "w index " << w;
+  PanelVelocityTable v1;
+  const HydroDatabase one = onThreads(1, [&] { return solveHydroDatabase(hull, o, &v1); });
+  for (const int threads : {2, 4}) {
+    const std::string what = std::to_string(threads) + " threads";
+    EXPECT_EQ(onThreads(threads, [&] { return detail::concurrentFrequencies(o.omega.size(), 200); }),
+              std::size_t(threads)) << what;
+    PanelVelocityTable v2;
+    const HydroDatabase two = onThreads(threads, [&] { return solveHydroDatabase(hull, o, &v2); });
+    ASSERT_EQ(one.added_mass.size(), o.omega.size());
+    for (std::size_t w = 0; w < o.omega.size(); ++w) {
+      EXPECT_EQ(one.added_mass[w], two.added_mass[w]) << what << ", w index " << w;
+      EXPECT_EQ(one.damping[w], two.damping[w]) << what << ", w index " << w;
+      EXPECT_EQ(v1.radiation_potential[w], v2.radiation_potential[w]) << what << ", w index " << w;
+      for (std::size_t h = 0; h < o.heading.size(); ++h) {
+        EXPECT_EQ(one.excitation[h][w], two.excitation[h][w]) << what;
+        EXPECT_EQ(one.rao[h][w], two.rao[h][w]) << what;
+        EXPECT_EQ(one.drift_far_field[h][w], two.drift_far_field[h][w]) << what;
+        EXPECT_EQ(one.drift_near_field[h][w], two.drift_near_field[h][w]) << what;
+        EXPECT_EQ(v1.diffraction[w][h], v2.diffraction[w][h]) << what;
+      }
+    }
+  }
+}
+
+// Within one frequency the assembly (Rankine and wave parts, green_function.cpp, solver.cpp),
+// the lid rows, the fast solver's block compression and its GMRES over the right-hand sides
+// (fast_solver.cpp) are OpenMP loops in which each index writes only its own entries: the
+// solution of 1, 2 and 4 threads is the same to the last bit, for the dense LU and for the fast
+// solver, in infinite and finite depth (issue 15: determinism wherever threads are used).
+TEST(bemFrequencyParallel, OneFrequencyIsTheSameOnOneTwoAndFourThreads) {
+  for (const BemLinearSolver kind : {BemLinearSolver::dense, BemLinearSolver::fast})
+    for (const double depth : {kInfiniteDepth, 3.0}) {
+      const std::string what = std::string(kind == BemLinearSolver::fast ? "fast" : "dense") + ", depth " +
+                               std::to_string(depth);
+      auto solve = [&] {
+        TriangleMesh hull = makeSphere(1.0, 10, 20);
+        for (Vec3& v : hull.vertices) v += Vec3(0.013, -0.021, 0.0);
+        std::vector<WaterlineSegment> waterline;
+        const TriangleMesh wet = immersedMesh(hull, &waterline);
+        BemOptions o;
+        o.depth = depth;
+        o.solver = kind;
+        o.reference_point = Vec3(0.013, -0.021, -0.2);
+        BemSolver s(PanelMesh::fromTriangles(wet, depth), o);
+        s.setLidPoints(lidPoints(waterline, 0.3));
+        EXPECT_EQ(s.usesFastSolver(), kind == BemLinearSolver::fast) << what;
+        return s.solveFrequency(2.2, {0.0, 0.9});
+      };
+      const FrequencyResult one = onThreads(1, solve);
+      EXPECT_GT(one.added_mass(2, 2), 0.0) << what;  // a real solve, not an empty result
+      for (const int threads : {2, 4})
+        expectSameFrequency(one, onThreads(threads, solve), what + ", " + std::to_string(threads) + " threads");
+    }
+}
+
+// A database of one frequency is solved with the frequency loop on one thread and every inner
+// loop on all of them, the middle-field drift's loop over the control-surface points
+// (middle_field_drift.cpp) included: 1, 2 and 4 threads give the same database to the last bit.
+TEST(bemFrequencyParallel, OneFrequencyDatabaseWithMiddleFieldIsTheSameOnOneTwoAndFourThreads) {
+  TriangleMesh hull = makeSphere(1.0, 10, 20);
+  for (Vec3& v : hull.vertices) v += Vec3(0.013, -0.021, 0.0);
+  BemOptions o;
+  o.omega = {2.2};
+  o.heading = {0.0, 0.9};
+  o.lid = true;
+  o.middle_field = true;
+  o.reference_point = Vec3(0.013, -0.021, -0.2);
+  o.mass.diagonal() << 2100.0, 2100.0, 2100.0, 400.0, 400.0, 500.0;
+  const HydroDatabase one = onThreads(1, [&] { return solveHydroDatabase(hull, o); });
+  ASSERT_EQ(one.drift_middle_field.size(), o.heading.size());
+  EXPECT_GT(one.drift_middle_field[0][0][0], 0.0);  // head seas push the sphere down-wave
+  for (const int threads : {2, 4}) {
+    const std::string what = std::to_string(threads) + " threads";
+    EXPECT_EQ(onThreads(threads, [&] { return detail::concurrentFrequencies(o.omega.size(), 200); }), 1u) << what;
+    const HydroDatabase many = onThreads(threads, [&] { return solveHydroDatabase(hull, o); });
+    EXPECT_EQ(one.added_mass, many.added_mass) << what;
+    EXPECT_EQ(one.damping, many.damping) << what;
+    EXPECT_EQ(one.added_mass_inf, many.added_mass_inf) << what;
     for (std::size_t h = 0; h < o.heading.size(); ++h) {
-      EXPECT_EQ(one.excitation[h][w], two.excitation[h][w]);
-      EXPECT_EQ(one.rao[h][w], two.rao[h][w]);
-      EXPECT_EQ(one.drift_far_field[h][w], two.drift_far_field[h][w]);
-      EXPECT_EQ(one.drift_near_field[h][w], two.drift_near_field[h][w]);
-      EXPECT_EQ(v1.diffraction[w][h], v2.diffraction[w][h]);
+      EXPECT_EQ(one.excitation[h], many.excitation[h]) << what;
+      EXPECT_EQ(one.rao[h], many.rao[h]) << what;
+      EXPECT_EQ(one.drift_far_field[h], many.drift_far_field[h]) << what;
+      EXPECT_EQ(one.drift_near_field[h], many.drift_near_field[h]) << what;
+      EXPECT_EQ(one.drift_middle_field[h], many.drift_middle_field[h]) << what;
     }
   }
 }
