@@ -92,5 +92,36 @@ TEST(RaoAnalysisTest, CliWritesTheDocumentedKeysAndRefusesBadLists) {
   EXPECT_NE(nolength.output.find("--length"), std::string::npos) << nolength.output;
 }
 
+// The cases run on a pool of std::threads, one frequency each (rao_analysis.cpp), each in its own
+// Simulation: on 1, 2 and 4 threads (4 > the 3 cases) every table is the same to the last bit
+// (issue 15: determinism wherever threads are used).
+TEST(RaoAnalysisTest, ResultsAreTheSameOnOneTwoAndFourThreads) {
+  const SceneDef scene = dampedCylinder();
+  RaoSettings s = quick({1.8, 2.4, 3.0}, 1.0 / 60.0);
+  s.periods = 2;
+  s.ramp_periods = 1;
+  s.settle_periods = 1;
+  auto tables = [](const HarmonicTable& t) {
+    return std::vector<std::vector<Dof6>>{t.mean, t.first_amplitude, t.first_phase_deg, t.second_amplitude,
+                                          t.second_phase_deg};
+  };
+  s.threads = 1;
+  const RaoResult one = runRaoAnalysis(scene, s);
+  ASSERT_EQ(one.bodies.size(), 1u);
+  ASSERT_EQ(one.bodies[0].rao.size(), 3u);
+  EXPECT_GT(one.bodies[0].rao[0][2], 0.05);  // the cylinder heaves: a real run
+  for (const int threads : {2, 4}) {
+    s.threads = threads;
+    const RaoResult many = runRaoAnalysis(scene, s);
+    ASSERT_EQ(many.bodies.size(), 1u) << threads << " threads";
+    EXPECT_EQ(many.wave_amplitude, one.wave_amplitude) << threads << " threads";
+    EXPECT_EQ(many.bodies[0].rao, one.bodies[0].rao) << threads << " threads";
+    EXPECT_EQ(tables(many.bodies[0].motion), tables(one.bodies[0].motion)) << threads << " threads";
+    ASSERT_EQ(many.bodies[0].forces.size(), one.bodies[0].forces.size()) << threads << " threads";
+    for (const auto& [name, table] : one.bodies[0].forces)
+      EXPECT_EQ(tables(many.bodies[0].forces.at(name)), tables(table)) << threads << " threads, force " << name;
+  }
+}
+
 }  // namespace
 }  // namespace bhydro

@@ -73,12 +73,15 @@ TEST(Sweep, FailedCasesAreRecordedAndTheSameForAnyThreadCount) {
   one.threads = 1;
   SweepSettings two;
   two.threads = 2;
+  SweepSettings four;  // more threads than cases: each case on its own thread
+  four.threads = 4;
   const SweepResults a = runSweep(sweep, dir + "/one.h5", one);
   const SweepResults b = runSweep(sweep, dir + "/two.h5", two);
   ASSERT_EQ(a.status, (std::vector<int>{0, 1, 0, 1}));
   EXPECT_NE(a.errors[1].find("mass"), std::string::npos) << a.errors[1];
   EXPECT_TRUE(a.errors[0].empty());
   expectSameResults(a, b);
+  expectSameResults(a, runSweep(sweep, dir + "/four.h5", four));
   // And the files hold the same: read back, both equal the run.
   std::vector<std::pair<std::string, std::string>> requested;
   for (const auto& st : a.stats) requested.emplace_back(st.column, st.stat);
