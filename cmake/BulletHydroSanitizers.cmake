@@ -34,5 +34,11 @@ if(BHYDRO_SANITIZE)
   endif()
   add_compile_options(${BHYDRO_SANITIZE_FLAGS})
   add_link_options(${BHYDRO_SANITIZE_FLAGS})
+  # The debug line tables name the source tree as "." (compile only): the objects no longer
+  # depend on where the tree is, so ccache (with CCACHE_BASEDIR above the trees) shares the
+  # instrumented build between checkouts and worktrees; without the map it hashes the build
+  # directory into every -g compile and nothing is shared. Reports still name the files
+  # (./plugin/src/..., or relative to ./build-asan/... when ccache rewrote the paths).
+  add_compile_options(-fdebug-prefix-map=${PROJECT_SOURCE_DIR}=.)
   message(STATUS "bullet-hydro: sanitizers ${BHYDRO_SANITIZE_FLAGS}")
 endif()
