@@ -9,12 +9,15 @@
 #            each on their seed corpus fuzz/corpus/NAME/
 # Environment: BHYDRO_STAGES (default "release asan fuzz"), BHYDRO_ASAN_TESTS ("all", the
 # default: the whole suite; "reduced": the test programs of asan_programs below, which reach the
-# project's own memory handling), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
+# project's own memory handling), BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of
+# the whole suite left to the release stage, default none), BHYDRO_FUZZ_SECONDS (default 60),
+# BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
 stages="${BHYDRO_STAGES:-release asan fuzz}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
 asan_tests="${BHYDRO_ASAN_TESTS:-all}"
+asan_exclude="${BHYDRO_ASAN_EXCLUDE:-}"
 jobs="${BHYDRO_JOBS:-$(nproc)}"
 summary=()
 failed=0
@@ -70,7 +73,8 @@ asan_stage() {
   # Each test gets UBSAN_OPTIONS/ASAN_OPTIONS/LSAN_OPTIONS from tests/CMakeLists.txt.
   if [ "$asan_tests" = all ]; then
     cmake --build "$root/build-asan" -j"$jobs" || return 1
-    ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 2400 || return 1
+    local exclude=(); [ -n "$asan_exclude" ] && exclude=(-E "$asan_exclude")
+    ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 2400 "${exclude[@]}" || return 1
   else
     cmake --build "$root/build-asan" -j"$jobs" --target "${asan_programs[@]}" || return 1
     ctest --test-dir "$root/build-asan" --output-on-failure -j"$jobs" --timeout 2400 -R "$asan_suites" || return 1
