@@ -1,56 +1,71 @@
-// Issue 12's first check on the freely floating seed cylinder 1 (surge spring 0.1 kN/m, head
-// seas, H / lambda = 1/100) at kR = 1.25, where "total" gave twice the frequency-domain drift,
-// and on a floating hemisphere:
-// the time-domain mean surge force with forces.quadratic_velocity "complete" (the scene key
-// through Simulation: simulation.cpp builds MovingBodyTermsModel beside QuadraticVelocityModel)
-// against the frequency-domain near and far fields at the same motions. The full kR sweep is the
-// validation case fig03_05_cylinder1_rao (Fig. 6).
+// Issue 12's first check: freely floating bodies in regular head waves (H / lambda = 1/100), the
+// time-domain mean surge force with forces.quadratic_velocity "complete" (the scene key through
+// Simulation: simulation.cpp builds MovingBodyTermsModel beside QuadraticVelocityModel) against
+// the frequency-domain far-field drift at the same motions, i.e. the panel solver's far field
+// (Maruo) evaluated at the first harmonics the time domain settled to, and the near field at the
+// same motions (the pressure integration the time domain performs term by term). The long kR
+// sweeps are the validation's Fig. 6 (fig03_05_cylinder1_rao, fig10_15_cylinder2).
+//
+// The time-domain drift is meanWaveForce (rao_analysis.h): every potential-flow component,
+// the implicit added mass included (its rotation with the body is Pinkster's alpha x F1 of the
+// -A(inf) x'' force: without it the hemisphere at its heave resonance gave 0.19 instead of 0.63),
+// corrected by A(0) times the mean acceleration of the slow surge transient, which 8 periods
+// after 40 do not average out on a 0.1 kN/m spring (natural period 44 s; docs/theory.md,
+// "Measuring the drift of a moored body").
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
+#include "bhydro/bem_near_field_drift.h"
 #include "bhydro/bem_panel_velocities.h"
+#include "bhydro/bem_solver.h"
 #include "bhydro/database_io.h"
 #include "bhydro/hydrostatics.h"
 #include "bhydro/mesh_generators.h"
 #include "bhydro/rao_analysis.h"
 #include "bhydro/scene.h"
+#include "bhydro/wetted_surface.h"
 #include "test_support.h"
 
 namespace bhydro {
 namespace {
 
 struct FloatingCase {
+  std::string name;
   std::string generator;  // the scene's mesh generator object
   TriangleMesh mesh;
   Vec3 cg;
-  double radius, gyration, spring, kr;
+  double radius, gyration, spring;
+  std::vector<double> kr;
 };
 
 struct Drift {
-  double time_domain, near, far;
+  double kr, time_domain, far, near;  // per rho g A^2 R; far and near at the time domain's motions
+  double far_at_rao;                  // the database's far field, at the frequency-domain RAOs
+  bool near_pitch_resonance = false;  // within +-15 % in frequency of the peak of the pitch RAO
 };
 
-// The time-domain mean surge force with "complete" and the frequency-domain near and far fields
-// at the same motions, per rho g A^2 R.
-Drift completeDrift(const FloatingCase& k) {
-  const double kr = k.kr, radius = k.radius, gyration = k.gyration, spring = k.spring;
-  const double w = std::sqrt(kDefaultGravity * kr / radius);
-  const TriangleMesh& mesh = k.mesh;
-  const Vec3 cg = k.cg;
-  const Hydrostatics h = computeHydrostatics(mesh, cg);
+double kOfOmega(double w) { return w * w / kDefaultGravity; }
+
+// The drift of each kR with "complete" and the frequency-domain far and near fields at the same
+// motions, per rho g A^2 R.
+std::vector<Drift> completeDrift(const FloatingCase& k) {
+  const double radius = k.radius, spring = k.spring;
+  std::vector<double> omega;
+  for (double kr : k.kr) omega.push_back(std::sqrt(kDefaultGravity * kr / radius));
+  const Hydrostatics h = computeHydrostatics(k.mesh, k.cg);
   const double mass = kDefaultDensity * h.volume;
-  const double i55 = mass * gyration * gyration;
-  // The panel solution with the body's mass, spring and linear damping (so that its RAOs, and
-  // the drift at them, are the motions the time domain has): frequencies for the radiation
-  // kernel up to kR = 2.2 (below the first irregular frequency), the case's own among them.
+  const double i55 = mass * k.gyration * k.gyration;
+  // The panel solution with the body's mass, spring and linear damping (so that its RAOs are the
+  // motions the time domain has): frequencies for the radiation kernel up to kR = 2.2 (below the
+  // first irregular frequency), the cases' own among them.
   bem::BemOptions o;
-  o.reference_point = cg;
+  o.reference_point = k.cg;
   const double w_top = std::sqrt(kDefaultGravity * 2.2 / radius);
   for (int i = 1; i <= 30; ++i) o.omega.push_back(w_top * i / 30);
-  o.omega.push_back(w);
+  for (double w : omega) o.omega.push_back(w);
   std::sort(o.omega.begin(), o.omega.end());
   o.heading = {0.0};
   o.lid = true;
@@ -66,63 +81,115 @@ Drift completeDrift(const FloatingCase& k) {
   damping[4] = 2.0 * 0.03 * std::sqrt(h.stiffness(4, 4) * 1.3 * i55);
   o.extra_damping = Mat6(damping.asDiagonal());
   PanelVelocityTable table;
-  const HydroDatabase db = bem::solveHydroDatabase(mesh, o, &table);
-  const std::string path = test::scratchDir("moving_body_terms_scene") + "/cylinder1.json";
+  const HydroDatabase db = bem::solveHydroDatabase(k.mesh, o, &table);
+  const std::string path = test::scratchDir("moving_body_terms_scene") + "/" + k.name + ".json";
   saveDatabase(db, path);
   std::ostringstream s;
   s << R"({"bodies": [{"name": "body", "mesh": )" << k.generator << R"(, "mass": )" << mass
-    << R"(, "cg": [0, 0, )" << cg.z() << R"(], "inertia": [)" << i55 << ", " << i55 << ", "
+    << R"(, "cg": [0, 0, )" << k.cg.z() << R"(], "inertia": [)" << i55 << ", " << i55 << ", "
     << 0.5 * mass * radius * radius << R"(], "database": ")" << path
     << R"(", "forces": {"radiation": "convolution", "diffraction": true, "quadratic_velocity": "complete", )"
     << R"("drag": {"linear": [)" << damping[0] << ", 0, " << damping[2] << ", 0, " << damping[4] << R"(, 0]}},)"
     << R"( "springs": [{"dof": "surge", "stiffness": )" << spring << R"(}], "dofs": ["surge", "heave", "pitch"]}],)"
     << R"( "dt": 0.01})";
-  SceneDef scene = parseScene(s.str(), "floating body");
+  SceneDef scene = parseScene(s.str(), k.name);
   scene.bodies[0].panel_velocities = std::make_shared<const PanelVelocityTable>(std::move(table));
   RaoSettings settings;
-  settings.omega = {w};
+  settings.omega = omega;
   settings.steepness = 0.01;
   settings.periods = 8;
   settings.ramp_periods = 10;
   settings.settle_periods = 30;
   const RaoResult r = runRaoAnalysis(scene, settings);
-  const auto& forces = r.bodies[0].forces;
-  EXPECT_TRUE(forces.count("moving_body_terms"));
-  const double scale = kDefaultDensity * kDefaultGravity * r.wave_amplitude[0] * r.wave_amplitude[0] * radius;
-  double drift = 0.0;
-  for (const char* name : {"froude_krylov", "diffraction", "radiation_memory", "quadratic_velocity", "moving_body_terms"})
-    if (forces.count(name)) drift += forces.at(name).mean[0][0] / scale;
-  const std::size_t j = std::size_t(std::find(db.omega.begin(), db.omega.end(), w) - db.omega.begin());
-  const double near = db.drift_near_field[0][j][0] / (scale / (r.wave_amplitude[0] * r.wave_amplitude[0]));
-  const double far = db.drift_far_field[0][j][0] / (scale / (r.wave_amplitude[0] * r.wave_amplitude[0]));
-  std::cout << k.generator << ", kR = " << kr << ", drift / (rho g A^2 R): time domain \"complete\" " << drift
-            << " (moving_body_terms " << forces.at("moving_body_terms").mean[0][0] / scale << "); near field " << near
-            << ", far field " << far << "\n";
-  return {drift, near, far};
+  EXPECT_TRUE(r.bodies[0].forces.count("moving_body_terms"));
+  EXPECT_TRUE(db.has_added_mass_zero);
+  // The frequency domain at the time domain's motions, on the panels of the same solution.
+  bem::BemOptions fo = o;
+  fo.omega = {omega.front()};
+  const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(k.mesh)), fo);
+  const bem::NearFieldDrift nf(solver);
+  const double rho_g_r = kDefaultDensity * kDefaultGravity * radius;
+  std::vector<Drift> out;
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    const double A = r.wave_amplitude[i], w = omega[i];
+    const auto& m = r.bodies[0].motion;
+    CVec6 xi = CVec6::Zero();  // per unit wave amplitude, exp(-i w t), about the CG
+    for (int d = 0; d < 6; ++d) xi[d] = std::polar(m.first_amplitude[i][d], m.first_phase_deg[i][d] * kPi / 180.0) / A;
+    const bem::FrequencyResult fr = solver.solveFrequency(w, {0.0});
+    const bem::PanelVelocities v = bem::panelVelocities(solver, nf.gradient(), fr);
+    // F1, the first-order fluid force at these motions (for the near field's rotation term):
+    // Froude-Krylov, diffraction, radiation (w^2 A + i w B) xi and hydrostatic restoring.
+    const CVec6 f1 = fr.froude_krylov[0] + fr.diffraction[0] +
+                     ((w * w * fr.added_mass).cast<Complex>() + Complex(0.0, w) * fr.damping.cast<Complex>()) * xi -
+                     h.stiffness.cast<Complex>() * xi;
+    Drift d;
+    d.kr = k.kr[i];
+    d.time_domain = meanWaveForce(r.bodies[0], i, db.added_mass_zero)[0] / (rho_g_r * A * A);
+    d.far = solver.farFieldDrift(fr, 0, 0.0, xi).x() / rho_g_r;
+    d.near = nf.drift(fr, v, 0, xi, f1).total()[0] / rho_g_r;
+    const std::size_t j = std::size_t(std::find(db.omega.begin(), db.omega.end(), w) - db.omega.begin());
+    d.far_at_rao = db.drift_far_field[0][j][0] / rho_g_r;
+    // The issue's check holds outside +-15 % of the pitch resonance (the peak of |RAO_5|).
+    std::size_t peak = 0;
+    for (std::size_t q = 0; q < db.omega.size(); ++q)
+      if (std::abs(db.rao[0][q][4]) > std::abs(db.rao[0][peak][4])) peak = q;
+    d.near_pitch_resonance = std::abs(w - db.omega[peak]) < 0.15 * db.omega[peak];
+    std::cout << k.name << ", kR = " << d.kr << ", drift / (rho g A^2 R): time domain \"complete\" " << d.time_domain
+              << "; at the same motions: far field " << d.far << ", near field " << d.near
+              << " (far field at the RAOs " << d.far_at_rao << "); pitch resonance at kR "
+              << kOfOmega(db.omega[peak]) * radius << "\n";
+    out.push_back(d);
+  }
+  return out;
 }
 
-TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder1DriftWithTheCompleteTerms) {
-  const Drift d = completeDrift({R"({"generator": "seed_cylinder_1"})", makeSeedCylinder1(), Vec3(0, 0, -1.0 + 0.485),
-                                 1.0, 0.742, 100.0, 1.25});
-  // Measured in the validation run (48 frequencies): 0.407 against 0.400 (near) and 0.362 (far);
-  // "total" gave 0.743. The time domain integrates pressures like the near field, on the same
-  // 320 panels, so it is held to the near field at 5 %; the far field (issue 12 asks 10 %) is
-  // 12 % away, about the near field's own distance from it on this coarse mesh (10 %): reported,
-  // not asserted.
-  EXPECT_NEAR(d.time_domain, d.near, 0.05 * std::abs(d.near));
-  EXPECT_LT(std::abs(d.time_domain - d.far), 0.15 * std::abs(d.far));
+// A floating hemisphere (sphere of radius 1 cut at its equator, CG 0.2 m below the waterline,
+// surge spring 0.1 kN/m), a smooth body whose near and far fields converge together: kR = 1 is
+// its heave resonance (w^2 ~ rho g pi R^2 / (m + A33)), where the motions are large and the drift
+// is mostly the rotation terms; its pitch resonance is close by, where the check does not apply,
+// but it holds there too. Measured: kR 1: 0.625 against 0.586 far and 0.667 near at the same
+// motions (7 % and 6 %); kR 1.6: 0.665 against 0.628 far (6 %) and 0.671 near (1 %).
+TEST(MovingBodyTermsSceneTest, FloatingHemisphereDriftIsTheFarFieldAtTheSameMotions) {
+  for (const Drift& d : completeDrift({"hemisphere", R"({"generator": "sphere", "radius": 1, "n_lat": 12, "n_lon": 24})",
+                                       makeSphere(1.0, 12, 24), Vec3(0, 0, -0.2), 1.0, 0.5, 100.0, {1.0, 1.6}})) {
+    EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far)) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.near, 0.10 * std::abs(d.near)) << "kR " << d.kr;
+  }
 }
 
-// A floating hemisphere (sphere of radius 1 at its equator, CG 0.2 m below the waterline, surge
-// spring 0.1 kN/m) at kR = 1.6, held to the near and far fields at issue 12's 10 % (measured:
-// 0.616 against 0.675 near and 0.634 far; near and far 6 % apart). Not at kR = 1: there, at the
-// hemisphere's heave resonance (w^2 = rho g pi R^2 / (m + A33) ~ g / R), the time domain gives
-// 0.19 against 0.63 near and 0.55 far, not yet understood (docs/theory.md).
-TEST(MovingBodyTermsSceneTest, FloatingHemisphereDriftWithTheCompleteTerms) {
-  const Drift d = completeDrift({R"({"generator": "sphere", "radius": 1, "n_lat": 12, "n_lon": 24})",
-                                 makeSphere(1.0, 12, 24), Vec3(0, 0, -0.2), 1.0, 0.5, 100.0, 1.6});
-  EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far));
-  EXPECT_NEAR(d.time_domain, d.near, 0.10 * std::abs(d.near));
+// Seed cylinder 2 (R = 4, T = 7.9, KG 3.6, gyration 4; 360 panels), on a soft surge spring of the
+// same natural frequency as cylinder 1's (0.14 rad/s: 12 kN/m for its 400 t; the paper leaves it
+// free in surge, a drift the test would have to follow). Its bilge is deep, where the
+// disturbance's velocities are small, and the near and far fields agree. Measured: kR 0.6:
+// 0.134 against 0.124 far (8 %) and 0.141 near (5 %); kR 1: 0.236 against 0.234 (1 %) and 0.240
+// (2 %).
+TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions) {
+  for (const Drift& d : completeDrift({"cylinder2", R"({"generator": "seed_cylinder_2"})", makeSeedCylinder2(),
+                                       Vec3(0, 0, -7.9 + 3.6), 4.0, 4.0, 12000.0, {0.6, 1.0}})) {
+    EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far)) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.near, 0.05 * std::abs(d.near)) << "kR " << d.kr;
+  }
+}
+
+// Seed cylinder 1 (R = T = 1, 320 panels, surge spring 0.1 kN/m), where "total" gave twice the
+// frequency-domain drift at kR = 1.25. The time domain is the near field at the same motions
+// (it integrates the same second-order pressure on the same panels): 2 % at kR = 1.25. The far
+// field is 10 % below the near field there on this mesh: the near field (and so the time
+// domain) under-integrates |grad phi|^2 ~ r^(-2/3) at the sharp bilge and converges only as
+// h^(1/3) (docs/theory-bem.md, sec. 8.2; a graded mesh of the same size moves it by 1 %).
+// Issue 12's 10 % against the far field is therefore not met at kR = 1.25 on this mesh: 13 %
+// measured (0.396 against 0.350; near field 0.388, 2 %), held at 15 % so that a regression shows.
+// kR = 0.2 (drift 0.01, 2 % of that at kR = 1.25; A = 0.16 m on a 1 m draft): 0.0093 against
+// 0.0106 far (12 %) and 0.0101 near (7.5 %), held at 15 % and 10 % (a run of 150 periods gives
+// 0.0096: the short window's residue of the slow transient).
+TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder1DriftIsTheNearFieldAtTheSameMotions) {
+  for (const Drift& d : completeDrift({"cylinder1", R"({"generator": "seed_cylinder_1"})", makeSeedCylinder1(),
+                                       Vec3(0, 0, -1.0 + 0.485), 1.0, 0.742, 100.0, {0.2, 1.25}})) {
+    EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.near, (d.kr < 0.5 ? 0.10 : 0.05) * std::abs(d.near)) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.far, 0.15 * std::abs(d.far)) << "kR " << d.kr;
+  }
 }
 
 }  // namespace

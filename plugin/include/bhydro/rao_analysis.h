@@ -42,6 +42,11 @@ struct BodyRaoResult {
   HarmonicTable motion;           // displacement of the CG from its start (m), roll, pitch, yaw (rad)
   std::vector<Dof6> rao;          // first amplitude / A (translations), / (k A) (rotations)
   std::map<std::string, HarmonicTable> forces;  // per force component, N and N m
+  // (v_end - v_start) / duration of the CG's velocity and the angular velocity (world axes) over
+  // the analysed window, m/s^2 and rad/s^2: zero in a steady state (the window is whole periods);
+  // else the slow transient of a soft mooring, whose linear inertia and radiation forces bias the
+  // forces' means (docs/theory.md, "Measuring the drift of a moored body").
+  std::vector<Dof6> mean_acceleration;
 };
 
 // A joint with a power take-off: its mean absorbed power and its relative motion per frequency.
@@ -64,5 +69,14 @@ struct RaoResult {
 // number of cases done.
 RaoResult runRaoAnalysis(const SceneDef& scene, const RaoSettings& settings,
                          const std::function<void(int done, int total)>& progress = {});
+
+// The mean wave force (second-order drift) on body `body` in case i, N and N m about the CG,
+// world axes: the sum of the means of the potential-flow components (froude_krylov, diffraction,
+// radiation_memory, added_mass, quadratic_velocity, moving_body_terms; not the springs, moorings,
+// drag or damping that balance it), plus added_mass_zero * mean_acceleration, which takes out the
+// linear inertia and radiation forces of a slow transient still decaying in the window (for
+// w -> 0 they are -A(0) times its acceleration; docs/theory.md, "Measuring the drift of a moored
+// body"). added_mass_zero: A(0) about the CG (the database's), or zero for no correction.
+Dof6 meanWaveForce(const BodyRaoResult& body, std::size_t i, const Mat6& added_mass_zero);
 
 }  // namespace bhydro

@@ -13,6 +13,7 @@ namespace {
 
 struct CaseResult {
   std::vector<HarmonicTable> motion;                        // per body, one row
+  std::vector<Dof6> mean_acceleration;                      // per body
   std::vector<std::map<std::string, HarmonicTable>> forces;  // per body
   std::vector<std::string> joints;                           // with a power take-off
   std::vector<double> mean_power;                            // W, per joint
@@ -82,6 +83,17 @@ CaseResult runCase(const SceneDef& base, const RaoSettings& s, double omega, dou
   const long window = static_cast<long>(s.periods) * n;
   for (long i = 0; i < lead; ++i) sim.step();
   const double t_start = sim.time();
+  auto velocities = [&](std::size_t b) {
+    const BodyState st = bodies[b]->state();
+    Dof6 v;
+    for (int k = 0; k < 3; ++k) {
+      v[k] = st.linear_velocity[k];
+      v[3 + k] = st.angular_velocity[k];
+    }
+    return v;
+  };
+  std::vector<Dof6> v_start(nb);
+  for (std::size_t b = 0; b < nb; ++b) v_start[b] = velocities(b);
   std::vector<std::array<std::vector<double>, 6>> motion(nb);
   std::vector<std::map<std::string, std::array<std::vector<double>, 6>>> forces(nb);
   std::vector<const BodyCoupling*> ptos;
@@ -115,6 +127,12 @@ CaseResult runCase(const SceneDef& base, const RaoSettings& s, double omega, dou
   }
   CaseResult r;
   r.motion.resize(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    const Dof6 v_end = velocities(b);
+    Dof6 a;
+    for (int k = 0; k < 6; ++k) a[k] = (v_end[k] - v_start[b][k]) / (sim.time() - t_start);
+    r.mean_acceleration.push_back(a);
+  }
   r.forces.resize(nb);
   const double dt = scene.dt;
   const double k = solveDispersion(omega, scene.water.depth, scene.water.gravity);
@@ -145,6 +163,29 @@ void appendTable(HarmonicTable& into, const HarmonicTable& row) {
 }
 
 }  // namespace
+
+Dof6 meanWaveForce(const BodyRaoResult& body, std::size_t i, const Mat6& added_mass_zero) {
+  // The added mass (A(inf), implicit in HydroWorld) belongs to it: its rotation with the body is
+  // Pinkster's alpha x F1 of the -A(inf) x'' force (docs/theory.md, "Second-order terms of a
+  // moving body"), and without it a floating body's drift is wrong by that much (0.19 against 0.60
+  // rho g A^2 R on a hemisphere at its heave resonance).
+  static const char* const kWaveComponents[] = {"froude_krylov",      "diffraction",       "radiation_memory",
+                                                "added_mass",         "quadratic_velocity", "moving_body_terms"};
+  Vec6 mean = Vec6::Zero();
+  for (const char* name : kWaveComponents) {
+    const auto it = body.forces.find(name);
+    if (it == body.forces.end()) continue;
+    for (int k = 0; k < 6; ++k) mean[k] += it->second.mean.at(i)[k];
+  }
+  if (i < body.mean_acceleration.size()) {
+    Vec6 a;
+    for (int k = 0; k < 6; ++k) a[k] = body.mean_acceleration[i][k];
+    mean += added_mass_zero * a;
+  }
+  Dof6 out;
+  for (int k = 0; k < 6; ++k) out[k] = mean[k];
+  return out;
+}
 
 RaoResult runRaoAnalysis(const SceneDef& scene, const RaoSettings& s,
                          const std::function<void(int, int)>& progress) {
@@ -199,6 +240,7 @@ RaoResult runRaoAnalysis(const SceneDef& scene, const RaoSettings& s,
         rao[k] = br.motion.first_amplitude.back()[k] /
                  (out.wave_amplitude[i] * (k < 3 ? 1.0 : out.wavenumber[i]));
       br.rao.push_back(rao);
+      br.mean_acceleration.push_back(cases[i].mean_acceleration[b]);
       for (const auto& [name, row] : cases[i].forces[b]) appendTable(br.forces[name], row);
     }
     out.bodies.push_back(std::move(br));
