@@ -28,11 +28,16 @@ namespace {
 struct SeedCylinder {
   int id;
   double radius, draft, kg, gyration, surge_spring;
+  const char* database_stem = nullptr;  // file of its panel solution; default seed_cylinder_<id>
   TriangleMesh mesh() const { return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2(); }
   Vec3 cg() const { return Vec3(0, 0, -draft + kg); }
 };
 const SeedCylinder kCylinder1{1, 1.0, 1.0, 0.485, 0.742, 100.0};
 const SeedCylinder kCylinder2{2, 4.0, 7.9, 3.60, 4.0, 0.0};
+// Cylinder 2 on a soft surge spring of cylinder 1's natural frequency (0.14 rad/s: 12 kN/m for
+// its 400 t and A11), for its drift (fig06_drift_both_cylinders): free in surge it drifts, and
+// the trend of its surge leaks into the first harmonics the far field is evaluated at.
+const SeedCylinder kCylinder2Moored{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored"};
 
 struct Prepared {
   std::string database_path;
@@ -115,7 +120,8 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
   } else {
     p.db = bem::solveHydroDatabase(mesh, b);
   }
-  p.database_path = o.out_dir + "/seed_cylinder_" + std::to_string(c.id) + ".json";
+  p.database_path = o.out_dir + "/" +
+                    (c.database_stem ? std::string(c.database_stem) : "seed_cylinder_" + std::to_string(c.id)) + ".json";
   saveDatabase(p.db, p.database_path);
   return p;
 }
@@ -625,8 +631,7 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
   std::vector<double> omega;
   for (double kr : krs) omega.push_back(std::sqrt(kDefaultGravity * kr / c.radius));
   const Prepared p = prepare(c, omega, o, /*with_velocities=*/true);
-  // Cylinder 2 is free in surge (the paper's): analysed at the encounter frequency of its drift.
-  const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o, c.surge_spring == 0));
+  const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o));
   const double scale = kDefaultDensity * kDefaultGravity * c.radius;
   bem::BemOptions so;
   so.reference_point = c.cg();
@@ -683,13 +688,13 @@ Figure seedCylindersDrift(const Options& o) {
   f.title = "Fig. 6 for both seed cylinders: time-domain drift with the complete terms, far, near and middle fields";
   const std::vector<double> kr1 = o.quick ? std::vector<double>{0.2, 0.8, 1.25}
                                           : std::vector<double>{0.2, 0.3, 0.6, 0.8, 1.0, 1.25};
-  const std::vector<double> kr2 = o.quick ? std::vector<double>{0.3, 0.6, 1.0}
+  const std::vector<double> kr2 = o.quick ? std::vector<double>{0.6, 1.0}
                                           : std::vector<double>{0.2, 0.3, 0.5, 0.6, 0.8, 1.0, 1.25};
   std::ostringstream table;
   table << std::setprecision(3)
         << "\n\n| cylinder | kR | time domain \"complete\" | far field, same motions | near field, same motions |"
            " TD vs far | TD vs near |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const SeedCylinder* c : {&kCylinder1, &kCylinder2}) {
+  for (const SeedCylinder* c : {&kCylinder1, &kCylinder2Moored}) {
     const DriftSweep d = seedCylinderDrift(*c, c->id == 1 ? kr1 : kr2, o);
     f.panels.push_back(d.panel);
     double worst_far = 0.0, worst_near = 0.0;
@@ -717,8 +722,9 @@ Figure seedCylindersDrift(const Options& o) {
   }
   f.commentary =
       "Fig. 6 of the seed paper for both cylinders, in regular head waves of H/lambda = 1/100 (cylinder 1 on its 0.1 "
-      "kN/m surge spring, cylinder 2 free in surge with the damping of Figs. 10-15, analysed at its encounter "
-      "frequency). The time domain runs with quadratic_velocity \"complete\" (the disturbance's velocity, waterline, "
+      "kN/m surge spring, cylinder 2 on a 12 kN/m spring of the same natural frequency, 0.14 rad/s, and a fifth of "
+      "critical damping: free in surge, as in Figs. 10-15, it drifts, and the trend of its surge leaks into the first "
+      "harmonics the far field is taken at). The time domain runs with quadratic_velocity \"complete\" (the disturbance's velocity, waterline, "
       "motion and rotation terms; docs/theory.md, \"Second-order terms of a moving body\"); its drift is the mean of "
       "every potential-flow force component, the implicit added mass among them, less the inertia of the slow surge "
       "transient (A(0) times its mean acceleration over the window; docs/theory.md, \"Measuring the drift of a moored "
