@@ -3,13 +3,16 @@
 // (must be none), bodies lost (through the sea bed or into the pier) and the energy balance.
 // Not a timed test and not a Google Benchmark: one run, one report (docs/performance.md).
 //
-//   bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts]
+//   bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts] [--coarse]
 //
 // --drag Q: a quadratic drag of Q N s^2/m^2 in surge, sway and heave on every body (the scene's
 // "drag" force, relative to the water at rest), for the question whether the kinetic energy's
 // growth is the missing viscous and radiation damping (docs/development.md, "Soak").
 // --no-contacts: the bodies far apart (20 m instead of 4-8 m), so that contacts between them
 // play no part.
+// --coarse: the coarsest hulls the generators make (box 1 x 1 x 1 cells: 12 triangles; cylinder
+// 8 sides, one ring of each kind), so that the 3 h run fits in about half an hour of CPU
+// (docs/performance.md, "Soak").
 //
 // Energy balance, summed over the bodies: the mechanical energy
 //   E = sum_b ( 1/2 m |v|^2 + 1/2 w^T I_world w + m g z_cg )
@@ -43,7 +46,7 @@ json vec3(double x, double y, double z) { return json::array({x, y, z}); }
 
 // 50 boxes and cylinders over a 40 m x 40 m area west of the pier, in a steep JONSWAP sea
 // (Hs 3 m, Tp 6 s: Hs / lambda_p = 1/19) heading towards the pier.
-json soakScene(double dt, double drag_quadratic, bool spread) {
+json soakScene(double dt, double drag_quadratic, bool spread, bool coarse) {
   json s;
   s["water"] = {{"density", 1025.0}, {"depth", kDepth}};
   s["waves"] = {{"type", "irregular"}, {"spectrum", "jonswap"}, {"hs", 3.0},   {"tp", 6.0}, {"gamma", 3.3},
@@ -66,12 +69,12 @@ json soakScene(double dt, double drag_quadratic, bool spread) {
       b["forces"] = {{"drag", {{"quadratic", json::array({drag_quadratic, drag_quadratic, drag_quadratic, 0.0, 0.0, 0.0})}}}};
     if (i % 2 == 0) {  // a 3 m x 1.6 m x 1.2 m pontoon at half its depth
       b["mesh"] = {{"generator", "box"}, {"length", 3.0}, {"beam", 1.6}, {"draft", 0.6}, {"freeboard", 0.6},
-                   {"nx", 3}, {"ny", 2}, {"nz", 2}};
+                   {"nx", coarse ? 1 : 3}, {"ny", coarse ? 1 : 2}, {"nz", coarse ? 1 : 2}};
       b["mass"] = 3.0 * 1.6 * 0.6 * 1025.0;
     } else {  // a buoy: R 0.8 m, draft 0.8 m, freeboard 0.6 m
       b["mesh"] = {{"generator", "cylinder"}, {"radius", 0.8}, {"draft", 0.8}, {"freeboard", 0.6},
-                   {"circumferential", 16}, {"side_submerged", 2}, {"side_above", 2}, {"bottom_rings", 2},
-                   {"deck_rings", 1}};
+                   {"circumferential", coarse ? 8 : 16}, {"side_submerged", coarse ? 1 : 2},
+                   {"side_above", coarse ? 1 : 2}, {"bottom_rings", coarse ? 1 : 2}, {"deck_rings", 1}};
       b["mass"] = 3.14159265358979 * 0.64 * 0.8 * 1025.0;
     }
     bodies.push_back(b);
@@ -146,7 +149,7 @@ bool lost(const btRigidBody* rb) {
 
 int main(int argc, char** argv) {
   double duration = 3.0 * 3600.0, dt = 0.01, report_every = 600.0, drag = 0.0;
-  bool spread = false;
+  bool spread = false, coarse = false;
   for (int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--dt" && a + 1 < argc) {
@@ -157,10 +160,12 @@ int main(int argc, char** argv) {
       drag = std::atof(argv[++a]);
     } else if (arg == "--no-contacts") {
       spread = true;
+    } else if (arg == "--coarse") {
+      coarse = true;
     } else if (!arg.empty() && arg[0] != '-') {
       duration = std::atof(arg.c_str());
     } else {
-      std::fprintf(stderr, "usage: bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts]\n");
+      std::fprintf(stderr, "usage: bhydro_soak [DURATION_S=10800] [--dt S] [--report-every S] [--drag Q] [--no-contacts] [--coarse]\n");
       return 2;
     }
   }
@@ -169,7 +174,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    bhydro::SceneDef def = bhydro::parseScene(soakScene(dt, drag, spread).dump(), "soak (bench/soak.cpp)");
+    bhydro::SceneDef def = bhydro::parseScene(soakScene(dt, drag, spread, coarse).dump(), "soak (bench/soak.cpp)");
     bhydro::Simulation sim(def);
     const double g = -def.gravity.z();
     const auto wall0 = std::chrono::steady_clock::now();
@@ -177,11 +182,15 @@ int main(int argc, char** argv) {
     double e_min = e0.mechanical, e_max = e0.mechanical, hydro_work = 0.0, residual_max = 0.0;
     std::vector<std::pair<std::string, double>> work_by;  // J, per force component
     long non_finite = 0;
+    double fastest_speed = 0.0, fastest_time = 0.0;  // m/s, s: the fastest CG of the whole run
+    std::string fastest_name;
     std::vector<bool> was_lost(sim.hydro().bodies().size(), false);
     int lost_count = 0;
     const long steps = std::lround(duration / dt), report_steps = std::max(1L, std::lround(report_every / dt));
-    std::printf("soak: %zu bodies, %d wave components, dt %.4g s, %.0f s simulated (%ld steps)\n",
-                sim.hydro().bodies().size(), def.waves.irregular.components, dt, duration, steps);
+    std::size_t triangles = 0;
+    for (const auto& body : sim.hydro().bodies()) triangles += body->hull().triangles.size();
+    std::printf("soak: %zu bodies (%zu hull triangles in all), %d wave components, dt %.4g s, %.0f s simulated (%ld steps)\n",
+                sim.hydro().bodies().size(), triangles, def.waves.irregular.components, dt, duration, steps);
     std::printf("%10s %14s %14s %14s %14s %10s %6s %10s\n", "t (s)", "E - E0 (J)", "kinetic (J)", "W_hydro (J)",
                 "residual (J)", "v_max m/s", "lost", "wall (s)");
     for (long n = 1; n <= steps; ++n) {
@@ -196,6 +205,11 @@ int main(int argc, char** argv) {
             found = true;
           }
         if (!found) work_by.emplace_back(name, power * dt);
+      }
+      if (e.max_speed > fastest_speed) {
+        fastest_speed = e.max_speed;
+        fastest_time = sim.time();
+        fastest_name = sim.hydro().bodies()[e.fastest]->name();
       }
       e_min = std::min(e_min, e.mechanical);
       e_max = std::max(e_max, e.mechanical);
@@ -223,6 +237,10 @@ int main(int argc, char** argv) {
         std::fflush(stdout);
       }
     }
+    std::printf("soak work by force over the run:");
+    for (const auto& [name, w] : work_by) std::printf(" %s %.4g J", name.c_str(), w);
+    std::printf("; fastest body of the run: %s at %.3g m/s (t = %.1f s)\n", fastest_name.c_str(), fastest_speed,
+                fastest_time);
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
     std::printf("soak result: %.0f s simulated in %.1f s wall (%.2f x real time); non-finite body states %ld; "
                 "bodies lost %d; E - E0 in [%.4g, %.4g] J; W_hydro %.4g J; residual at the end %.4g J, largest %.4g J\n",
