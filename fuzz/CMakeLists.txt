@@ -2,14 +2,42 @@
 # seed corpus in corpus/NAME/ (docs/development.md). Every library of the build already carries
 # -fsanitize=fuzzer-no-link,address,undefined (cmake/BulletHydroSanitizers.cmake); the
 # harnesses add libFuzzer's main. `fuzz_all` builds them all.
-add_library(bhydro_fuzz_support STATIC harness_support.cpp)
-target_link_libraries(bhydro_fuzz_support PUBLIC bhydro)
+#
+# The mesh and database harnesses link a static library of the reader sources alone (the 18
+# translation units their entry points reach, found from the objects' undefined symbols), not
+# the whole of bhydro: building them takes minutes instead of the whole instrumented library
+# (about 170 translation units), and the fuzzer's coverage map holds the readers' code only.
+# fuzz_scene (parseScene, in the Bullet adapter) links bhydro.
+set(BHYDRO_FUZZ_READER_SOURCES
+  database/bemio_io.cpp database/capytaine_import.cpp database/h5_util.cpp database/isolated_read.cpp
+  database/json_io.cpp database/nemoh_import.cpp database/text_util.cpp database/wamit_import.cpp
+  hydro_database.cpp mesh/mesh.cpp mesh/mesh_io.cpp mesh/mesh_self_intersection.cpp mesh/mesh_validation.cpp
+  mesh/ply_reader.cpp radiation/retardation_kernel.cpp radiation/special_functions.cpp waves/wave_kernels.cpp
+  waves/waves.cpp)
+# The packages of plugin/CMakeLists.txt that are scoped to its directory.
+find_package(HDF5 REQUIRED COMPONENTS C)
+pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
+find_package(OpenMP COMPONENTS CXX)
+list(TRANSFORM BHYDRO_FUZZ_READER_SOURCES PREPEND ${PROJECT_SOURCE_DIR}/plugin/src/core/)
+add_library(bhydro_fuzz_readers STATIC ${BHYDRO_FUZZ_READER_SOURCES})
+target_include_directories(bhydro_fuzz_readers PUBLIC ${PROJECT_SOURCE_DIR}/plugin/include
+                           PRIVATE ${HDF5_C_INCLUDE_DIRS})
+target_link_libraries(bhydro_fuzz_readers PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json assimp::assimp
+                      ${HDF5_C_LIBRARIES} PkgConfig::FFTW3 PkgConfig::NETCDF)
+if(OpenMP_CXX_FOUND)
+  target_link_libraries(bhydro_fuzz_readers PUBLIC OpenMP::OpenMP_CXX)
+endif()
+
 add_custom_target(fuzz_all)
 file(GLOB BHYDRO_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${BHYDRO_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE bhydro_fuzz_support)
+  add_executable(${name} ${src} harness_support.cpp)
+  if(name STREQUAL "fuzz_scene")
+    target_link_libraries(${name} PRIVATE bhydro)
+  else()
+    target_link_libraries(${name} PRIVATE bhydro_fuzz_readers)
+  endif()
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
   add_dependencies(fuzz_all ${name})

@@ -1,4 +1,4 @@
-// libFuzzer: a .gltf file through loadMesh (assimp's importer, then validateMesh). Seeds: corpus/mesh_gltf/.
+// libFuzzer: a .gltf file through loadMeshFromMemory (as loadMesh: the reader, then validateMesh). Seeds: corpus/mesh_gltf/.
 #include "harness_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

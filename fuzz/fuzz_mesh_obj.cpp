@@ -1,4 +1,4 @@
-// libFuzzer: a .obj file through loadMesh (assimp's importer, then validateMesh). Seeds: corpus/mesh_obj/.
+// libFuzzer: a .obj file through loadMeshFromMemory (as loadMesh: the reader, then validateMesh). Seeds: corpus/mesh_obj/.
 #include "harness_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,4 @@
-// libFuzzer: a .ply file through loadMesh (assimp's importer, then validateMesh). Seeds: corpus/mesh_ply/.
+// libFuzzer: a .ply file through loadMeshFromMemory (as loadMesh: the reader, then validateMesh). Seeds: corpus/mesh_ply/.
 #include "harness_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

@@ -1,4 +1,4 @@
-// libFuzzer: a .stl file through loadMesh (assimp's importer, then validateMesh). Seeds: corpus/mesh_stl/.
+// libFuzzer: a .stl file through loadMeshFromMemory (as loadMesh: the reader, then validateMesh). Seeds: corpus/mesh_stl/.
 #include "harness_support.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {

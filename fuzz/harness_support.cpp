@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "bhydro/error.h"
-#include "bhydro/mesh.h"
+#include "bhydro/memory_readers.h"
 
 namespace bhydro::fuzz {
 
@@ -59,8 +59,8 @@ void expectCleanError(const std::function<void()>& read) {
 }
 
 void fuzzMeshFile(const std::uint8_t* data, std::size_t size, const std::string& extension) {
-  const std::string path = writeInput(data, size, "input" + extension);
-  expectCleanError([&] { loadMesh(path); });
+  const std::string bytes(reinterpret_cast<const char*>(data), size);
+  expectCleanError([&] { loadMeshFromMemory(bytes, extension, "fuzz_input" + extension); });
 }
 
 }  // namespace bhydro::fuzz

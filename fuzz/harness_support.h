@@ -1,7 +1,9 @@
 // Shared pieces of the libFuzzer harnesses (fuzz/CMakeLists.txt, docs/development.md).
-// A harness hands the fuzzer's bytes to a reader as a file (the readers take paths) and accepts
-// one outcome besides success: a bhydro::Error. Anything else (another exception, a crash, a
-// sanitizer report, a hang past -timeout) is a finding.
+// A harness hands the fuzzer's bytes to a reader, from memory where the reader has such an entry
+// point (memory_readers.h: meshes, BEMIO, Capytaine), else as files in a folder of the process
+// (WAMIT's and NEMOH's sets of text files), and accepts one outcome besides success: a
+// bhydro::Error. Anything else (another exception, a crash, a sanitizer report, a hang past
+// -timeout) is a finding.
 #pragma once
 
 #include <cstddef>
@@ -29,8 +31,8 @@ void writeParts(const std::vector<std::string>& parts, const std::vector<std::st
 // Runs `read`; a bhydro::Error is the expected answer to a bad input and is swallowed.
 void expectCleanError(const std::function<void()>& read);
 
-// The mesh harnesses: the bytes as a file with this extension through loadMesh (assimp and
-// validateMesh).
+// The mesh harnesses: the bytes as a file of this extension through loadMeshFromMemory (the
+// project's PLY reader or assimp, then validateMesh), in this process.
 void fuzzMeshFile(const std::uint8_t* data, std::size_t size, const std::string& extension);
 
 }  // namespace bhydro::fuzz

@@ -18,7 +18,7 @@ using test::contains;
 using test::errorOf;
 
 // fuzz_mesh_ply: a PLY header without its end_header line sent assimp 5.2.4's PLY reader into a
-// loop (no answer within libFuzzer's 10 s). The header check before assimp refuses it.
+// loop (no answer within libFuzzer's 10 s). The project's PLY reader (ply_reader.h) refuses it.
 TEST(FuzzRegressionTest, PlyWithoutEndHeaderIsAnErrorNotAHang) {
   const std::string input(
       "ply\nformat binary_little_eerty uchar blue\nelement face 12\nproperty list uchar int vertex_indices\n"
@@ -33,8 +33,8 @@ TEST(FuzzRegressionTest, PlyWithoutEndHeaderIsAnErrorNotAHang) {
 // fuzz_mesh_ply: an ASCII PLY whose vertex lines hold 7 numbers where the header says 6; assimp
 // 5.2.4 read four faces with no vertex index and kept the header's primitive types, and its
 // Triangulate step stopped the process on an assertion ("numOut != pMesh->mNumFaces",
-// TriangulateProcess.cpp:238: SIGABRT, also in the Release CLI). loadMesh now checks the faces
-// and recomputes the primitive types before assimp's post-processing.
+// TriangulateProcess.cpp:238: SIGABRT, also in the Release CLI). The project's PLY reader
+// (ply_reader.h) reads the first vertex's blue as 5000, out of the range of its uchar.
 TEST(FuzzRegressionTest, PlyFaceWithoutVertexIndicesIsAnErrorNotAnAbort) {
   const std::string input =
       "ply\n"
@@ -77,7 +77,8 @@ TEST(FuzzRegressionTest, PlyFaceWithoutVertexIndicesIsAnErrorNotAnAbort) {
   const std::string path = test::writeFile(test::scratchDir("fuzz_ply_empty_face") + "/input.ply", input);
   const std::string message = errorOf([&] { loadMesh(path); });
   EXPECT_TRUE(contains(message, path)) << message;
-  EXPECT_TRUE(contains(message, "face 0 of mesh 0 has no vertex indices")) << message;
+  EXPECT_TRUE(contains(message, "vertex 0 property 'blue'")) << message;
+  EXPECT_TRUE(contains(message, "5000")) << message;
 }
 
 // fuzz_database_bemio: a BEMIO file with a corrupt object header; HDF5 1.10.8 leaked 18 metadata

@@ -20,6 +20,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "isolated_read.h"
 #include "bhydro/radiation_kernel.h"
 #include "h5_util.h"
@@ -325,9 +326,10 @@ std::vector<std::vector<Vec6>> readReal(const h5::File& f, const std::string& ds
   return t;
 }
 
-// The reader proper; readBemio runs it in a child process first (isolated_read.h).
-MultiBodyDatabase readBemioInProcess(const std::string& path) {
-  h5::File f(path, h5::File::Mode::kRead);
+// The reader proper, of an open file (on disk or a file image); readBemio runs it in a child
+// process first (isolated_read.h).
+MultiBodyDatabase readBemioFile(const h5::File& f) {
+  const std::string& path = f.path();
   MultiBodyDatabase db;
   db.source = path;
   const std::string sp = "/simulation_parameters";
@@ -457,8 +459,12 @@ MultiBodyDatabase readBemioInProcess(const std::string& path) {
 
 MultiBodyDatabase readBemio(const std::string& path) {
   MultiBodyDatabase db;
-  tryInChildProcess(path, "BEMIO HDF5", [&] { db = readBemioInProcess(path); });
+  tryInChildProcess(path, "BEMIO HDF5", [&] { db = readBemioFile(h5::File(path, h5::File::Mode::kRead)); });
   return db;
+}
+
+MultiBodyDatabase readBemioFromMemory(const std::string& bytes, const std::string& name) {
+  return readBemioFile(h5::File(name, bytes));
 }
 
 HydroDatabase loadDatabaseBemio(const std::string& path) { return selectBody(readBemio(path)); }

@@ -18,6 +18,7 @@
 // Capytaine uses exp(-i w t) and the incident wave exp(i k (x cos b + y sin b)), like
 // bullet-hydro: values are taken as they are.
 #include <netcdf.h>
+#include <netcdf_mem.h>
 
 #include <algorithm>
 #include <cmath>
@@ -26,6 +27,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "isolated_read.h"
 #include "text_util.h"
 
@@ -38,6 +40,14 @@ class NcFile {
     const int status = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (status != NC_NOERR)
       throw Error("Capytaine file '" + path + "': cannot be opened as NetCDF (" + nc_strerror(status) + ")");
+  }
+  // The bytes of a file held in memory (netCDF-C's nc_open_mem, NetCDF3 or NetCDF4: it reads
+  // them in place, so `bytes` must outlive this object); `name` stands for the path in errors.
+  NcFile(const std::string& name, const std::string& bytes) : path_(name) {
+    if (bytes.empty()) throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (the file is empty)");
+    const int status = nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), const_cast<char*>(bytes.data()), &id_);
+    if (status != NC_NOERR)
+      throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (" + nc_strerror(status) + ")");
   }
   ~NcFile() { nc_close(id_); }
   NcFile(const NcFile&) = delete;
@@ -209,9 +219,9 @@ std::string show(double v) {
   return s.str();
 }
 
-// The reader proper; readCapytaine runs it in a child process first (isolated_read.h).
-MultiBodyDatabase readCapytaineInProcess(const std::string& path) {
-  const NcFile f(path);
+// The reader proper, of an open file (on disk or in memory); readCapytaine runs it in a child
+// process first (isolated_read.h).
+MultiBodyDatabase readCapytaineFile(const NcFile& f, const std::string& path) {
   MultiBodyDatabase db;
   db.source = path;
   db.density = f.scalar("rho", kDefaultDensity);
@@ -389,10 +399,14 @@ MultiBodyDatabase readCapytaineInProcess(const std::string& path) {
 
 MultiBodyDatabase readCapytaine(const std::string& path) {
   MultiBodyDatabase db;
-  tryInChildProcess(path, "Capytaine NetCDF", [&] { db = readCapytaineInProcess(path); });
+  tryInChildProcess(path, "Capytaine NetCDF", [&] { db = readCapytaineFile(NcFile(path), path); });
   return db;
 }
 
 HydroDatabase importCapytaine(const std::string& path) { return selectBody(readCapytaine(path)); }
+
+MultiBodyDatabase readCapytaineFromMemory(const std::string& bytes, const std::string& name) {
+  return readCapytaineFile(NcFile(name, bytes), name);
+}
 
 }  // namespace bhydro

@@ -1,5 +1,6 @@
 #include "h5_util.h"
 
+#include <atomic>
 #include <cstring>
 #include <fstream>
 #include <sstream>
@@ -60,6 +61,24 @@ bool isHdf5File(const std::string& path) {
   char sig[8] = {};
   in.read(sig, 8);
   return in.gcount() == 8 && std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
+}
+
+File::File(const std::string& name, const std::string& image) : path_(name) {
+  QuietErrors quiet;
+  if (image.size() < 8 || std::memcmp(image.data(), "\x89HDF\r\n\x1a\n", 8) != 0)
+    throw Error("'" + name + "' is not an HDF5 file (no HDF5 signature)");
+  const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
+  // No backing store: the image is never written back to a file of that name.
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 64 * 1024, 0) < 0 ||
+      H5Pset_file_image(fapl.id, const_cast<char*>(image.data()), image.size()) < 0)
+    throw Error("cannot open HDF5 file '" + name + "' from memory (file image)");
+  // The core driver refuses a name that exists on disk ("file already exists") and takes two
+  // opens of one name for the same file: each image gets a name of its own that is no file (as
+  // H5LTopen_file_image does).
+  static std::atomic<unsigned long> images{0};
+  const std::string label = "bhydro-hdf5-file-image-" + std::to_string(++images);
+  id_ = H5Fopen(label.c_str(), H5F_ACC_RDONLY, fapl.id);
+  if (id_ < 0) throw Error("cannot open HDF5 file '" + name + "'");
 }
 
 File::File(const std::string& path, Mode mode) : path_(path) {

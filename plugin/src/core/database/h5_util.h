@@ -13,6 +13,10 @@ class File {
  public:
   enum class Mode { kCreate, kRead };
   File(const std::string& path, Mode mode);
+  // Reads an HDF5 file image (the bytes of a file) held in memory, through HDF5's core driver
+  // (H5Pset_fapl_core, H5Pset_file_image: the library keeps its own copy); `name` stands for
+  // the path in errors.
+  File(const std::string& name, const std::string& image);
   ~File();
   File(const File&) = delete;
   File& operator=(const File&) = delete;

@@ -2,6 +2,7 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -9,62 +10,21 @@
 #include <vector>
 
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "bhydro/mesh.h"
+#include "ply_reader.h"
 
 namespace bhydro {
 namespace {
 
-// A PLY header states its element counts (Turk 1994, "The PLY polygon file format"); assimp
-// allocates them before reading, so a header claiming 2^31 vertices in a small file would
-// exhaust memory. Each element needs at least one byte per property in binary and two
-// ("0 ") in ASCII: counts whose minimum size exceeds the file are refused here.
-void checkPlyHeaderAgainstFileSize(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  if (!std::getline(in, line) || line.rfind("ply", 0) != 0) return;
-  bool ascii = false;
-  struct Element {
-    std::string name;
-    double count = 0.0;
-    int properties = 0;
-  };
-  std::vector<Element> elements;
-  while (std::getline(in, line)) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    std::istringstream words(line);
-    std::string word;
-    words >> word;
-    if (word == "end_header") break;
-    if (word == "format") {
-      std::string f;
-      words >> f;
-      ascii = f == "ascii";
-    } else if (word == "element") {
-      Element e;
-      words >> e.name >> e.count;
-      if (!words || !(e.count >= 0.0))
-        throw Error("mesh file '" + path + "': PLY header line '" + line + "' has no valid element count");
-      elements.push_back(e);
-    } else if (word == "property" && !elements.empty()) {
-      ++elements.back().properties;
-    }
-  }
-  if (!in) throw Error("mesh file '" + path + "': PLY header has no end_header line");
-  const double header_end = double(in.tellg());
-  std::error_code ec;
-  const double body = double(std::filesystem::file_size(path, ec)) - header_end;
-  double needed = 0.0;
-  for (const auto& e : elements) {
-    const double least = e.count * std::max(1, e.properties) * (ascii ? 2.0 : 1.0);
-    needed += least;
-    if (needed > body) {
-      std::ostringstream s;
-      s << "mesh file '" << path << "': its PLY header claims " << std::setprecision(12) << e.count << " "
-        << e.name << " element(s), which need at least " << least << " bytes, but the file holds only " << body
-        << " bytes after the header";
-      throw Error(s.str());
-    }
-  }
+// The triangle limit (docs/cli.md, "Limits"): `what` is "faces" as a file states them, or
+// "triangles" after triangulation.
+void checkTriangleCount(const std::string& name, std::size_t count, const char* what, const MeshValidationOptions& options) {
+  if (count <= options.max_triangles) return;
+  std::ostringstream s;
+  s << "mesh file '" << name << "' has " << count << " " << what << ", more than the limit of " << options.max_triangles
+    << " triangles (docs/cli.md, \"Limits\")";
+  throw Error(s.str());
 }
 
 // assimp 5.2.4's PLY importer lets faces with no vertex index through (a malformed ASCII body,
@@ -91,38 +51,33 @@ void checkFacesAndPrimitiveTypes(const std::string& path, const aiScene* scene) 
   }
 }
 
-}  // namespace
 
-TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshValidationOptions& options) {
-  std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw Error("mesh file '" + path + "' not found");
-  if (std::filesystem::is_directory(path, ec)) throw Error("mesh file '" + path + "' is a directory");
-  checkPlyHeaderAgainstFileSize(path);
-  Assimp::Importer importer;
-  // Node transforms are baked in; no welding here (validateMesh welds with our tolerance).
-  // aiProcess_ValidateDataStructure runs first and rejects what the importer let through (a
-  // face index past the vertex array of a malformed PLY, found by fuzz/fuzz_mesh_ply), which
-  // the later steps would otherwise read out of bounds.
-  const aiScene* scene = importer.ReadFile(path, aiProcess_ValidateDataStructure);
+// One importer a thread, reused: constructing an Assimp::Importer registers every importer and
+// post-processing step assimp has (about 0.3 ms, most of a small STL's load); a fuzz harness
+// loads thousands of files a second through it. The scene is freed once its mesh is copied
+// out (after a failed read, at the next read).
+Assimp::Importer& threadImporter() {
+  thread_local Assimp::Importer importer;
+  return importer;
+}
+
+// The scene as assimp read it -> one TriangleMesh (not yet validated). `name` in errors.
+TriangleMesh meshFromScene(Assimp::Importer& importer, const aiScene* scene, const std::string& name,
+                           const MeshValidationOptions& options) {
   if (scene) {
-    checkFacesAndPrimitiveTypes(path, scene);
+    checkFacesAndPrimitiveTypes(name, scene);
     scene = importer.ApplyPostProcessing(aiProcess_Triangulate | aiProcess_PreTransformVertices);
   }
   if (!scene || !scene->mRootNode || scene->mNumMeshes == 0) {
     std::string why = importer.GetErrorString();
     if (why.empty()) why = "no triangle mesh in the file";
-    throw Error("mesh file '" + path + "' could not be read as a mesh: " + why);
+    throw Error("mesh file '" + name + "' could not be read as a mesh: " + why);
   }
   std::size_t faces = 0;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) faces += scene->mMeshes[m]->mNumFaces;
-  if (faces > options.max_triangles) {
-    std::ostringstream s;
-    s << "mesh file '" << path << "' has " << faces << " faces, more than the limit of " << options.max_triangles
-      << " triangles (docs/cli.md, \"Limits\")";
-    throw Error(s.str());
-  }
+  checkTriangleCount(name, faces, "faces", options);
   TriangleMesh mesh;
-  mesh.name = path;
+  mesh.name = name;
   bool any_color = false;
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];
@@ -154,10 +109,72 @@ TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshVal
                                 base + static_cast<int>(face.mIndices[2])});
     }
   }
-  if (mesh.triangles.empty()) throw Error("mesh file '" + path + "' has no triangles");
+  importer.FreeScene();
+  return mesh;
+}
+
+// The last steps of every mesh reader: triangles present, then validateMesh.
+TriangleMesh finish(TriangleMesh mesh, MeshReport* report, const MeshValidationOptions& options) {
+  if (mesh.triangles.empty()) throw Error("mesh file '" + mesh.name + "' has no triangles");
+  checkTriangleCount(mesh.name, mesh.triangles.size(), "triangles", options);
   MeshReport r = validateMesh(mesh, options);
   if (report) *report = r;
   return mesh;
+}
+
+// Node transforms are baked in; no welding here (validateMesh welds with our tolerance).
+// aiProcess_ValidateDataStructure runs first and rejects what the importer let through (a face
+// index past the vertex array of a malformed file, found by fuzz/fuzz_mesh_ply), which the later
+// steps would otherwise read out of bounds.
+constexpr unsigned kReadFlags = aiProcess_ValidateDataStructure;
+
+std::string lowerExtension(const std::string& extension) {
+  std::string e = extension;
+  for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return e;
+}
+
+std::string readWholeFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error("mesh file '" + path + "' cannot be opened");
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+}  // namespace
+
+TriangleMesh loadMesh(const std::string& path, MeshReport* report, const MeshValidationOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw Error("mesh file '" + path + "' not found");
+  if (std::filesystem::is_directory(path, ec)) throw Error("mesh file '" + path + "' is a directory");
+  const std::string extension = lowerExtension(std::filesystem::path(path).extension().string());
+  {
+    // PLY is read by the project's own reader (ply_reader.h), recognised as assimp would: by the
+    // extension or the magic first line.
+    std::ifstream in(path, std::ios::binary);
+    char magic[5] = {};
+    in.read(magic, 5);
+    const std::string head(magic, static_cast<std::size_t>(in.gcount()));
+    if (extension == ".ply" || looksLikePly(head))
+      return finish(parsePly(readWholeFile(path), path), report, options);
+  }
+  // Other formats through assimp from the path, so that side files (an OBJ's .mtl, a glTF's
+  // .bin buffers) are found beside it.
+  Assimp::Importer& importer = threadImporter();
+  return finish(meshFromScene(importer, importer.ReadFile(path, kReadFlags), path, options), report, options);
+}
+
+TriangleMesh loadMeshFromMemory(const std::string& bytes, const std::string& extension, const std::string& name,
+                                MeshReport* report, const MeshValidationOptions& options) {
+  const std::string e = lowerExtension(extension);
+  if (e == ".ply" || looksLikePly(bytes)) return finish(parsePly(bytes, name), report, options);
+  if (bytes.empty()) throw Error("mesh file '" + name + "' could not be read as a mesh: the file is empty");
+  // assimp's format hint is the extension without its dot.
+  const std::string hint = !e.empty() && e[0] == '.' ? e.substr(1) : e;
+  Assimp::Importer& importer = threadImporter();
+  const aiScene* scene = importer.ReadFileFromMemory(bytes.data(), bytes.size(), kReadFlags, hint.c_str());
+  return finish(meshFromScene(importer, scene, name, options), report, options);
 }
 
 void saveObj(const TriangleMesh& mesh, const std::string& path) {
