@@ -28,15 +28,21 @@ if(OpenMP_CXX_FOUND)
   target_link_libraries(bhydro_fuzz_readers PUBLIC OpenMP::OpenMP_CXX)
 endif()
 
+# The harnesses' shared pieces, once for the reader harnesses; fuzz_scene compiles its own copy
+# against bhydro.
+add_library(bhydro_fuzz_support STATIC harness_support.cpp)
+target_link_libraries(bhydro_fuzz_support PUBLIC bhydro_fuzz_readers)
+
 add_custom_target(fuzz_all)
 file(GLOB BHYDRO_FUZZ_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_*.cpp)
 foreach(src ${BHYDRO_FUZZ_SOURCES})
   get_filename_component(name ${src} NAME_WE)
-  add_executable(${name} ${src} harness_support.cpp)
   if(name STREQUAL "fuzz_scene")
+    add_executable(${name} ${src} harness_support.cpp)
     target_link_libraries(${name} PRIVATE bhydro)
   else()
-    target_link_libraries(${name} PRIVATE bhydro_fuzz_readers)
+    add_executable(${name} ${src})
+    target_link_libraries(${name} PRIVATE bhydro_fuzz_support)
   endif()
   target_compile_options(${name} PRIVATE -fsanitize=fuzzer)
   target_link_options(${name} PRIVATE -fsanitize=fuzzer)
