@@ -8,6 +8,7 @@
 
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "bhydro/mesh.h"
 #include "test_support.h"
 
@@ -102,6 +103,22 @@ TEST(FuzzRegressionTest, CorruptCapytaineFileIsAnErrorNotACrash) {
   const std::string message = errorOf([&] { importCapytaine(path); });
   EXPECT_TRUE(contains(message, path)) << message;
   EXPECT_TRUE(contains(errorOf([&] { loadMultiBodyDatabase(path); }), path));
+}
+
+// fuzz_database_capytaine (third session, in this process through nc_open_mem): a NetCDF3
+// header whose variable claims 884 million dimensions; netCDF-C 4.9.0 allocated for them before
+// reading them (malloc of 7 GB in new_x_NC_var under NC3_open: libFuzzer's out-of-memory). The
+// header's counts are now checked against the file's size before netCDF-C sees it
+// (netcdf3_header.h), from memory and from the file alike.
+TEST(FuzzRegressionTest, Netcdf3HeaderClaimingMoreThanTheFileIsAnErrorBeforeAllocating) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_capytaine_netcdf3_huge_dimension_count.nc");
+  const std::string bytes = test::readFile(path);
+  for (const std::string& message : {errorOf([&] { readCapytaineFromMemory(bytes, path); }),
+                                     errorOf([&] { importCapytaine(path); })}) {
+    EXPECT_TRUE(contains(message, path)) << message;
+    EXPECT_TRUE(contains(message, "NetCDF3 header claims")) << message;
+    EXPECT_TRUE(contains(message, "bytes left in the file")) << message;
+  }
 }
 
 }  // namespace

@@ -22,6 +22,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <sstream>
 
@@ -29,6 +31,7 @@
 #include "bhydro/error.h"
 #include "bhydro/memory_readers.h"
 #include "isolated_read.h"
+#include "netcdf3_header.h"
 #include "text_util.h"
 
 namespace bhydro {
@@ -37,6 +40,18 @@ namespace {
 class NcFile {
  public:
   explicit NcFile(const std::string& path) : path_(path) {
+    {
+      // A NetCDF3 header's counts against the file's size before netCDF-C allocates for them
+      // (netcdf3_header.h).
+      std::ifstream in(path, std::ios::binary);
+      char magic[3] = {};
+      in.read(magic, 3);
+      if (in.gcount() == 3 && std::string(magic, 3) == "CDF") {
+        in.seekg(0);
+        const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        checkNetcdf3Header(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), path);
+      }
+    }
     const int status = nc_open(path.c_str(), NC_NOWRITE, &id_);
     if (status != NC_NOERR)
       throw Error("Capytaine file '" + path + "': cannot be opened as NetCDF (" + nc_strerror(status) + ")");
@@ -45,6 +60,7 @@ class NcFile {
   // them in place, so `bytes` must outlive this object); `name` stands for the path in errors.
   NcFile(const std::string& name, const std::string& bytes) : path_(name) {
     if (bytes.empty()) throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (the file is empty)");
+    checkNetcdf3Header(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name);
     const int status = nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), const_cast<char*>(bytes.data()), &id_);
     if (status != NC_NOERR)
       throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (" + nc_strerror(status) + ")");
