@@ -106,7 +106,7 @@ TEST(FuzzRegressionTest, CorruptCapytaineFileIsAnErrorNotACrash) {
 }
 
 // fuzz_database_capytaine (third session, in this process through nc_open_mem): a NetCDF3
-// header whose variable claims 884 million dimensions; netCDF-C 4.9.0 allocated for them before
+// header whose variable claims 1.77 billion dimensions; netCDF-C 4.9.0 allocated for them before
 // reading them (malloc of 7 GB in new_x_NC_var under NC3_open: libFuzzer's out-of-memory). The
 // header's counts are now checked against the file's size before netCDF-C sees it
 // (netcdf3_header.h), from memory and from the file alike.

@@ -1,7 +1,7 @@
 // A check of a NetCDF3 (classic, 64-bit offset, CDF-5) header against the size of its file,
 // before netCDF-C reads it (internal to bhydro_core; capytaine_import.cpp).
 // Why: netCDF-C 4.9.0 allocates what the header's counts claim before it has the bytes: a var
-// whose dimension count is 884 million made NC3_open ask for 7 GB (new_x_NC_var under nc_get_NC,
+// whose dimension count is 1.77 billion made NC3_open ask for 7 GB (new_x_NC_var under nc_get_NC,
 // found by fuzz/fuzz_database_capytaine; the second session saw 13 GB). Every count here must
 // fit in the bytes that are left.
 #pragma once
