@@ -37,11 +37,13 @@ WaveField seaWith(int components) {
   return WaveField(s, discretiseIrregularSea(sea, kInfiniteDepth));
 }
 
-// range(2) = 1: the kernels' reference path (issue 2's sine and cosine), for the ratio of the
-// default path against the code it replaced, in the same run.
+// range(2): the kernels' path, 0 the default (points in blocks), 1 the reference (issue 2's sine
+// and cosine, one point at a time), 2 the point loops of issue 13's first session (the default
+// until then): the ratios of the default against the code it replaced, in the same run.
 void BM_FroudeKrylovSubstep(benchmark::State& state) {
-  const bool reference = state.range(2) != 0;
-  detail::setWaveKernelPath(reference ? detail::WaveKernelPath::kReference : detail::WaveKernelPath::kFast);
+  constexpr detail::WaveKernelPath kPaths[] = {detail::WaveKernelPath::kFast, detail::WaveKernelPath::kReference,
+                                               detail::WaveKernelPath::kPointLoops};
+  detail::setWaveKernelPath(kPaths[state.range(2)]);
   const TriangleMesh hull = cylinderWithTriangles(static_cast<int>(state.range(0)));
   const WaveField sea = seaWith(static_cast<int>(state.range(1)));
   WettedSurfaceIntegrator integrator(hull);
@@ -72,7 +74,7 @@ void BM_FroudeKrylovSubstep(benchmark::State& state) {
 
 BENCHMARK(BM_FroudeKrylovSubstep)
     ->ArgsProduct({{250, 500, 1000, 2000, 4000}, {1, 100}, {0}})
-    ->ArgsProduct({{1000}, {10, 30, 100, 300}, {0, 1}})
+    ->ArgsProduct({{1000}, {10, 30, 100, 300}, {0, 1, 2}})
     ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <vector>
 
 #include "../plugin/src/core/waves/wave_kernels.h"
 #include "bhydro/mesh_generators.h"
@@ -95,6 +96,79 @@ TEST(WaveKernelsTest, DefaultPathMatchesTheReferenceKinematics) {
   }
   EXPECT_LT(worst, 1e-14);
   std::cout << "largest scaled difference of the kinematics: " << worst << "\n";
+}
+
+// Carried phases (WettedSurfaceOptions::carry_phases, the default) against a fresh evaluation at
+// every substep, on a hull that heaves, surges, drifts and rolls through a 100-component sea at
+// 240 Hz for 10 s (2400 substeps: 75 refreshes, rotations by up to ~0.03 rad in between), then
+// after jumps in time and pose, forwards and backwards. Issue 13 allows 1e-6 relative; the
+// rotations' rounding stays near 1e-13 (1e-11 asserted).
+TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
+  const TriangleMesh hull = hull896();
+  for (const double depth : {kInfiniteDepth, 12.0}) {
+    const WaveField sea = directionalSea(depth, AboveWaterModel::kWheeler);
+    WettedSurfaceIntegrator carried(hull), fresh(hull);
+    WettedSurfaceOptions carry_options, fresh_options;
+    fresh_options.carry_phases = false;
+    auto poseAt = [](double t) {
+      Pose pose;
+      pose.position = Vec3(0.3 + 0.4 * std::sin(0.5 * t) + 0.2 * t, -0.2 + 0.3 * std::cos(0.3 * t),
+                           -0.05 + 0.15 * std::sin(1.1 * t));
+      pose.orientation = quaternionFromRollPitchYaw(0.08 * std::sin(0.9 * t), -0.05 * std::cos(0.7 * t), 0.2 + 0.1 * t);
+      return pose;
+    };
+    double worst = 0.0;
+    auto compare = [&](double t, const Pose& pose) {
+      const Wrench wc = carried.integrate(pose, sea, t, carry_options);
+      const Wrench wf = fresh.integrate(pose, sea, t, fresh_options);
+      ASSERT_GT(wf.force.norm(), 1e4);
+      worst = std::max({worst, relativeDifference(wc.force, wf.force), relativeDifference(wc.moment, wf.moment)});
+    };
+    const double dt = 1.0 / 240.0;
+    for (int step = 0; step <= 2400; ++step) compare(step * dt, poseAt(step * dt));
+    // Jumps: far ahead, back, a teleported pose; then substeps again.
+    for (const double t : {500.0, 3.0, 86400.25}) {
+      compare(t, poseAt(t));
+      Pose moved = poseAt(t);
+      moved.position += Vec3(7.0, -3.0, 0.0);
+      compare(t, moved);
+      for (int step = 1; step <= 40; ++step) compare(t + step * dt, poseAt(t + step * dt));
+    }
+    EXPECT_LT(worst, 1e-11) << "depth " << depth;
+    std::cout << "depth " << depth << ": largest relative difference, carried against fresh: " << worst << "\n";
+  }
+}
+
+// The kernel itself: after the first call the elevations and pressures at 40 points moving
+// slowly come from rotated pairs (the state counts the rotations), and agree with a fresh
+// evaluation to 1e-12 of the amplitude sum (elevation) and of rho g times it (pressure).
+TEST(WaveKernelsTest, CarriedKernelRotatesAndAgreesPointwise) {
+  const WaveField sea = directionalSea(kInfiniteDepth, AboveWaterModel::kWheeler);
+  const std::size_t n = 40;
+  std::vector<double> x(n), y(n), z(n), eta_c(n), p_c(n), eta_f(n), p_f(n);
+  detail::CarriedWaveSample state;
+  double worst_eta = 0.0, worst_p = 0.0;
+  int rotations = 0;
+  for (int step = 0; step < 200; ++step) {
+    const double t = 10.0 + step / 240.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      x[i] = 3.0 * std::cos(0.3 * i) + 0.5 * t;
+      y[i] = 2.0 * std::sin(0.7 * i) - 0.1 * t;
+      z[i] = -0.05 * i + 0.3;
+    }
+    detail::sampleCarried(sea, x.data(), y.data(), z.data(), n, t, PressureTerms{}, eta_c.data(), p_c.data(), state);
+    sea.sample(x.data(), y.data(), z.data(), n, t, PressureTerms{}, eta_f.data(), p_f.data());
+    if (state.phases.evaluations_since_exact > 0) ++rotations;
+    for (std::size_t i = 0; i < n; ++i) {
+      worst_eta = std::max(worst_eta, std::abs(eta_c[i] - eta_f[i]) / sea.amplitudeBound());
+      worst_p = std::max(worst_p, std::abs(p_c[i] - p_f[i]) / (kDefaultDensity * kDefaultGravity * sea.amplitudeBound()));
+    }
+  }
+  EXPECT_GT(rotations, 150);  // 200 calls, a fresh evaluation every 32
+  EXPECT_LT(worst_eta, 1e-12);
+  EXPECT_LT(worst_p, 1e-12);
+  std::cout << "rotated calls " << rotations << ", scaled differences: elevation " << worst_eta << ", pressure "
+            << worst_p << "\n";
 }
 
 }  // namespace

@@ -5,12 +5,16 @@
 // with n the outward normal (the force on the body is -p n).
 #pragma once
 
+#include <memory>
 #include <vector>
 
 #include "bhydro/mesh.h"
 #include "bhydro/waves.h"
 
 namespace bhydro {
+namespace detail {
+struct CarriedWaveSample;  // plugin/src/core/waves/wave_kernels.h
+}
 
 // One straight piece of the instantaneous waterline (the cut of a hull triangle by the wave
 // surface), world axes.
@@ -35,6 +39,13 @@ struct WettedSurfaceOptions {
   // max_crossing_iterations evaluations.
   double crossing_tolerance = 1e-6;
   int max_crossing_iterations = 12;
+  // Carry the cosines and sines of every wave component's phase at every hull vertex from one
+  // integrate() to the next and rotate them by the phase increment (angle addition, issue 13)
+  // instead of evaluating them afresh; evaluated afresh every 32 calls and wherever a vertex moved
+  // or the time advanced by more than 0.1 rad of phase. Same force to ~1e-13 relative
+  // (tests/wave_kernels_test.cpp); costs 16 bytes per vertex and component (~0.7 MB for 450
+  // vertices in a 100-component sea). false: every call evaluates afresh.
+  bool carry_phases = true;
   bool record_waterline = false;       // fill waterline()
   bool record_triangle_pressure = false;  // fill trianglePressure(): mean pressure per hull triangle
 };
@@ -86,7 +97,20 @@ class WettedSurfaceIntegrator {
                WettedSurfaceStats* stats);
   bool wetPolygon(std::size_t triangle, WetPolygon& out) const;
 
+  // Owner of the carried wave phases (WettedSurfaceOptions::carry_phases); a copy of the
+  // integrator starts without any.
+  struct CarriedPhasesOwner {
+    CarriedPhasesOwner();
+    ~CarriedPhasesOwner();
+    CarriedPhasesOwner(const CarriedPhasesOwner&);
+    CarriedPhasesOwner& operator=(const CarriedPhasesOwner&);
+    CarriedPhasesOwner(CarriedPhasesOwner&&) noexcept;
+    CarriedPhasesOwner& operator=(CarriedPhasesOwner&&) noexcept;
+    std::unique_ptr<detail::CarriedWaveSample> sample;
+  };
+
   TriangleMesh hull_;
+  CarriedPhasesOwner carried_;
   std::vector<std::array<int, 3>> triangle_edges_;  // edge index of (v0,v1), (v1,v2), (v2,v0)
   std::vector<std::array<int, 2>> edges_;
   // Scratch, per step.

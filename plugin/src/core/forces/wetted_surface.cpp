@@ -3,9 +3,22 @@
 #include <cmath>
 #include <map>
 
+#include "../waves/wave_kernels.h"
 #include "bhydro/error.h"
 
 namespace bhydro {
+
+WettedSurfaceIntegrator::CarriedPhasesOwner::CarriedPhasesOwner() = default;
+WettedSurfaceIntegrator::CarriedPhasesOwner::~CarriedPhasesOwner() = default;
+WettedSurfaceIntegrator::CarriedPhasesOwner::CarriedPhasesOwner(const CarriedPhasesOwner&) {}
+WettedSurfaceIntegrator::CarriedPhasesOwner& WettedSurfaceIntegrator::CarriedPhasesOwner::operator=(
+    const CarriedPhasesOwner&) {
+  sample.reset();
+  return *this;
+}
+WettedSurfaceIntegrator::CarriedPhasesOwner::CarriedPhasesOwner(CarriedPhasesOwner&&) noexcept = default;
+WettedSurfaceIntegrator::CarriedPhasesOwner& WettedSurfaceIntegrator::CarriedPhasesOwner::operator=(
+    CarriedPhasesOwner&&) noexcept = default;
 
 WettedSurfaceIntegrator::WettedSurfaceIntegrator(TriangleMesh hull) : hull_(std::move(hull)) {
   if (hull_.triangles.empty()) throw Error("mesh '" + hull_.name + "' has no triangles to integrate over");
@@ -44,7 +57,13 @@ void WettedSurfaceIntegrator::prepare(const Pose& pose, const WaveField& waves, 
     y_[i] = world_[i].y();
     z_[i] = world_[i].z();
   }
-  waves.sample(x_.data(), y_.data(), z_.data(), n, t, options.terms, eta_.data(), p_.data());
+  if (options.carry_phases && !waves.isCalm()) {
+    if (!carried_.sample) carried_.sample = std::make_unique<detail::CarriedWaveSample>();
+    detail::sampleCarried(waves, x_.data(), y_.data(), z_.data(), n, t, options.terms, eta_.data(), p_.data(),
+                          *carried_.sample);
+  } else {
+    waves.sample(x_.data(), y_.data(), z_.data(), n, t, options.terms, eta_.data(), p_.data());
+  }
   for (std::size_t i = 0; i < n; ++i) depth_below_surface_[i] = z_[i] - eta_[i];
   int evaluations = static_cast<int>(n);
 

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "vector_math.h"
 
@@ -43,7 +44,7 @@ inline void phasesCosSin(const WaveKernelInput& in, double x, double y, double t
   if (largest <= kMaxFastPhase) {
 #pragma omp simd
     for (std::size_t j = 0; j < m; ++j) {
-      if constexpr (kPath == WaveKernelPath::kFast) sinCos(s[j], s[j], c[j]);
+      if constexpr (kPath != WaveKernelPath::kReference) sinCos(s[j], s[j], c[j]);
       else sinCosTaylor(s[j], s[j], c[j]);
     }
   } else {
@@ -67,6 +68,9 @@ void elevationsOn(const WaveKernelInput& in, const double* x, const double* y, s
   }
 }
 
+void elevationsBlocked(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
+                       double* eta_out, double* scratch);  // the default path, below
+
 }  // namespace
 
 WaveKernelPath waveKernelPath() { return current_path; }
@@ -76,8 +80,10 @@ void kernelElevations(const WaveKernelInput& in, const double* x, const double* 
                       double* eta_out, double* scratch) {
   if (current_path == WaveKernelPath::kReference)
     elevationsOn<WaveKernelPath::kReference>(in, x, y, n, t, eta_out, scratch);
+  else if (current_path == WaveKernelPath::kPointLoops || n < kPointBlock / 2)
+    elevationsOn<WaveKernelPath::kPointLoops>(in, x, y, n, t, eta_out, scratch);
   else
-    elevationsOn<WaveKernelPath::kFast>(in, x, y, n, t, eta_out, scratch);
+    elevationsBlocked(in, x, y, n, t, eta_out, scratch);
 }
 
 // Velocity potential of each component: Phi_j = (g A_j / w_j) f_j(z) sin(theta_j), with
@@ -120,6 +126,30 @@ void sampleOneDeepWheeler(const WaveKernelInput& in, const double* x, const doub
 
 namespace {
 
+// The kinematics and the pressure at point i (z_i, elevation eta there, dPhi/dt, grad Phi =
+// (u, v, w)) into whichever outputs are asked for; 0 pressure above the surface.
+inline void storePoint(const WaveKernelInput& in, const PressureTerms& terms, std::size_t i, double zi, double eta,
+                       double dphi_dt, double u, double v, double w, double* pressure_out,
+                       WaveKinematics* kinematics_out) {
+  if (kinematics_out) {
+    kinematics_out[i].elevation = eta;
+    kinematics_out[i].dphi_dt = dphi_dt;
+    kinematics_out[i].velocity = Vec3(u, v, w);
+  }
+  if (!pressure_out) return;
+  if (zi > eta) {
+    pressure_out[i] = 0.0;
+    return;
+  }
+  // Seed paper eq. (3): p = -rho g z - rho dPhi/dt - 1/2 rho |grad Phi|^2.
+  const double rho = in.density;
+  double p = 0.0;
+  if (terms.hydrostatic) p -= rho * in.gravity * zi;
+  if (terms.dynamic) p -= rho * dphi_dt;
+  if (terms.quadratic) p -= 0.5 * rho * (u * u + v * v + w * w);
+  pressure_out[i] = p;
+}
+
 template <WaveKernelPath kPath>
 void sampleOn(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
               double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
@@ -128,7 +158,6 @@ void sampleOn(const WaveKernelInput& in, const double* x, const double* y, const
   double* c = scratch;
   double* s = scratch + m;
   double* fe = scratch + 2 * m;  // the depth profile f (or f_z) of each component
-  const double rho = in.density;
   const double g = in.gravity;
   const double h = in.depth;
   const bool need_kinematics = terms.dynamic || terms.quadratic || kinematics_out != nullptr;
@@ -216,35 +245,333 @@ void sampleOn(const WaveKernelInput& in, const double* x, const double* y, const
       v = r * sum_v;
       w = r * sum_w;
     }
-    if (kinematics_out) {
-      kinematics_out[i].elevation = eta;
-      kinematics_out[i].dphi_dt = dphi_dt;
-      kinematics_out[i].velocity = Vec3(u, v, w);
-    }
-    if (pressure_out) {
-      if (zi > eta) {
-        pressure_out[i] = 0.0;
-        continue;
-      }
-      // Seed paper eq. (3): p = -rho g z - rho dPhi/dt - 1/2 rho |grad Phi|^2.
-      double p = 0.0;
-      if (terms.hydrostatic) p -= rho * g * zi;
-      if (terms.dynamic) p -= rho * dphi_dt;
-      if (terms.quadratic) p -= 0.5 * rho * (u * u + v * v + w * w);
-      pressure_out[i] = p;
-    }
+    storePoint(in, terms, i, zi, eta, dphi_dt, u, v, w, pressure_out, kinematics_out);
   }
 }
 
+
+// ---- The default path: points in blocks, vectorised over the block's points ----------------
+// Same formulas as sampleOn above, loops exchanged: for each block of kPointBlock points the loop
+// over components is the outer one and the loop over the block's points the inner one, which the
+// compiler vectorises (8 points in one AVX-512 register). The sums over components then stay one
+// register per sum for the whole block: no horizontal reduction per point, no remainder loop
+// over the components (100 is not a multiple of 8), one pass over the components for the phase,
+// its sine and cosine and the elevation. A short last block repeats its first point.
+constexpr std::size_t kB = kPointBlock;
+
+// The points of one block, padded, and whether every phase stayed within sinCos()'s range.
+struct PointBlock {
+  alignas(64) double x[kB], y[kB], z[kB];
+  std::size_t count = 0;
+};
+
+inline void loadBlock(const double* x, const double* y, const double* z, std::size_t first, std::size_t n,
+                      PointBlock& b) {
+  b.count = std::min(kB, n - first);
+  for (std::size_t l = 0; l < kB; ++l) {
+    const std::size_t i = first + (l < b.count ? l : 0);
+    b.x[l] = x[i];
+    b.y[l] = y[i];
+    b.z[l] = z ? z[i] : 0.0;
+  }
+}
+
+// Pass over the components: cos and sin of theta_j at the block's points into c, s (component
+// major, kB per component), the elevation sum into eta. Returns false if a phase left the range
+// of sinCos() (the caller then takes the per-point path, whose fallback is the C library's).
+inline bool blockPhases(const WaveKernelInput& in, const PointBlock& b, double t, double* __restrict c,
+                        double* __restrict s, double* __restrict eta) {
+  const std::size_t m = in.count;
+  const double* __restrict kx = in.kx;
+  const double* __restrict ky = in.ky;
+  const double* __restrict omega = in.omega;
+  const double* __restrict phase = in.phase;
+  const double* __restrict amp = in.amp;
+  alignas(64) double sum[kB] = {};
+  alignas(64) double largest[kB] = {};
+  for (std::size_t j = 0; j < m; ++j) {
+    const double kxj = kx[j], kyj = ky[j], wt = omega[j] * t, ph = phase[j], aj = amp[j];
+    double* __restrict cj = c + j * kB;
+    double* __restrict sj = s + j * kB;
+#pragma omp simd
+    for (std::size_t l = 0; l < kB; ++l) {
+      const double th = kxj * b.x[l] + kyj * b.y[l] - wt + ph;
+      largest[l] = largest[l] > std::abs(th) ? largest[l] : std::abs(th);
+      double sn, cs;
+      sinCos(th, sn, cs);
+      cj[l] = cs;
+      sj[l] = sn;
+      sum[l] += aj * cs;
+    }
+  }
+  bool in_range = true;
+  for (std::size_t l = 0; l < kB; ++l) {
+    eta[l] = sum[l] * in.ramp;
+    in_range = in_range && largest[l] <= kMaxFastPhase;
+  }
+  return in_range;
+}
+
+thread_local std::vector<double> block_scratch;
+
+void elevationsBlocked(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
+                       double* eta_out, double* scratch) {
+  block_scratch.resize(2 * kB * in.count);
+  double* c = block_scratch.data();
+  double* s = c + kB * in.count;
+  PointBlock b;
+  alignas(64) double eta[kB];
+  for (std::size_t first = 0; first < n; first += kB) {
+    loadBlock(x, y, nullptr, first, n, b);
+    if (!blockPhases(in, b, t, c, s, eta)) {
+      elevationsOn<WaveKernelPath::kPointLoops>(in, x + first, y + first, b.count, t, eta_out + first, scratch);
+      continue;
+    }
+    for (std::size_t l = 0; l < b.count; ++l) eta_out[first + l] = eta[l];
+  }
+}
+
+// Everything after the phases for one block: the profile sums over the components at the wet
+// points, the kinematics and the pressures. c, s: the block's cosines and sines (component major).
+void finishBlock(const WaveKernelInput& in, const PointBlock& b, const double* eta, const double* c,
+                 const double* s, const PressureTerms& terms, std::size_t first, double* eta_out,
+                 double* pressure_out, WaveKinematics* kinematics_out) {
+  const std::size_t m = in.count;
+  const double g = in.gravity, h = in.depth, r = in.ramp;
+  const bool need_kinematics = terms.dynamic || terms.quadratic || kinematics_out != nullptr;
+  const double* __restrict k = in.k;
+  const double* __restrict amp = in.amp;
+  const double* __restrict amp_u = in.amp_u;
+  const double* __restrict amp_v = in.amp_v;
+  const double* __restrict amp_w = in.amp_w;
+  bool any_wet = false;
+  for (std::size_t l = 0; l < b.count; ++l) {
+    eta_out[first + l] = eta[l];
+    any_wet = any_wet || b.z[l] <= eta[l];
+  }
+  if (!any_wet && kinematics_out == nullptr) {
+    // All dry: only the elevations were needed (no profile).
+    if (pressure_out)
+      for (std::size_t l = 0; l < b.count; ++l) pressure_out[first + l] = 0.0;
+    return;
+  }
+  alignas(64) double zeff[kB], dz[kB];
+  alignas(64) double sum_p[kB] = {}, sum_u[kB] = {}, sum_v[kB] = {}, sum_w[kB] = {};
+  if (need_kinematics) {
+    // Where the profile is evaluated, as in sampleOn: Wheeler stretching
+    // z' = h (z - eta) / (h + eta) (z - eta in deep water), or linear extrapolation above z = 0
+    // (profile at 0, Taylor factor in dz = z).
+    for (std::size_t l = 0; l < kB; ++l) {
+      const double zi = b.z[l];
+      double ze = zi, d = 0.0;
+      if (in.above_water == AboveWaterModel::kWheeler) {
+        ze = in.deep ? (zi - eta[l]) : h * (zi - eta[l]) / (h + eta[l]);
+        if (ze > 0.0) ze = 0.0;
+      } else if (zi > 0.0) {
+        ze = 0.0;
+        d = zi;
+      }
+      zeff[l] = ze;
+      dz[l] = d;
+    }
+    if (in.deep) {
+      // f = f_z = exp(k z') (1 + k dz): exp(0) is exactly 1 and dz is 0 below the waterline,
+      // so this is sampleOn's f term for term.
+      for (std::size_t j = 0; j < m; ++j) {
+        const double kj = k[j], aj = amp[j], auj = amp_u[j], avj = amp_v[j], awj = amp_w[j];
+        const double* __restrict cj = c + j * kB;
+        const double* __restrict sj = s + j * kB;
+#pragma omp simd
+        for (std::size_t l = 0; l < kB; ++l) {
+          const double f = expNonPositive(kj * zeff[l]) * (1.0 + kj * dz[l]);
+          const double cf = cj[l] * f;
+          sum_p[l] += aj * cf;
+          sum_u[l] += auj * cf;
+          sum_v[l] += avj * cf;
+          sum_w[l] += awj * sj[l] * f;
+        }
+      }
+    } else {
+      for (std::size_t j = 0; j < m; ++j) {
+        const double kj = k[j], aj = amp[j], auj = amp_u[j], avj = amp_v[j], awj = amp_w[j];
+        // 1 / (1 + exp(-2 k h)): the same for every point.
+        const double dj = 1.0 / (1.0 + expNonPositive(-2.0 * kj * h));
+        const double* __restrict cj = c + j * kB;
+        const double* __restrict sj = s + j * kB;
+#pragma omp simd
+        for (std::size_t l = 0; l < kB; ++l) {
+          // cosh k(z+h)/cosh kh and sinh k(z+h)/cosh kh with decaying exponentials; above the
+          // waterline (extrapolation) f(0) + k fz(0) dz and fz(0) + k f(0) dz.
+          const double e = expNonPositive(kj * zeff[l]);
+          const double bb = expNonPositive(-2.0 * kj * (zeff[l] + h));
+          const double f0 = e * (1.0 + bb) * dj;
+          const double fz0 = e * (1.0 - bb) * dj;
+          const double f = f0 + kj * fz0 * dz[l];
+          const double fz = fz0 + kj * f0 * dz[l];
+          const double cf = cj[l] * f;
+          sum_p[l] += aj * cf;
+          sum_u[l] += auj * cf;
+          sum_v[l] += avj * cf;
+          sum_w[l] += awj * sj[l] * fz;
+        }
+      }
+    }
+  }
+  for (std::size_t l = 0; l < b.count; ++l) {
+    const std::size_t i = first + l;
+    const double dphi_dt = -g * r * sum_p[l];
+    const double u = r * sum_u[l], v = r * sum_v[l], w = r * sum_w[l];
+    storePoint(in, terms, i, b.z[l], eta[l], dphi_dt, u, v, w, pressure_out, kinematics_out);
+  }
+}
+
+// The per-point path for one block whose phases left sinCos()'s range.
+void samplePointLoops(const WaveKernelInput& in, const double* x, const double* y, const double* z,
+                      std::size_t first, std::size_t count, double t, const PressureTerms& terms, double* eta_out,
+                      double* pressure_out, WaveKinematics* kinematics_out, double* scratch) {
+  sampleOn<WaveKernelPath::kPointLoops>(in, x + first, y + first, z + first, count, t, terms, eta_out + first,
+                                        pressure_out ? pressure_out + first : nullptr,
+                                        kinematics_out ? kinematics_out + first : nullptr, scratch);
+}
+
+void sampleBlocked(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
+                   double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
+                   WaveKinematics* kinematics_out, double* scratch) {
+  const std::size_t m = in.count;
+  block_scratch.resize(2 * kB * m);
+  double* c = block_scratch.data();
+  double* s = c + kB * m;
+  PointBlock b;
+  alignas(64) double eta[kB];
+  for (std::size_t first = 0; first < n; first += kB) {
+    loadBlock(x, y, z, first, n, b);
+    if (!blockPhases(in, b, t, c, s, eta)) {
+      samplePointLoops(in, x, y, z, first, b.count, t, terms, eta_out, pressure_out, kinematics_out, scratch);
+      continue;
+    }
+    finishBlock(in, b, eta, c, s, terms, first, eta_out, pressure_out, kinematics_out);
+  }
+}
+
+// ---- Carried phases ---------------------------------------------------------------------
+// Angle addition: theta_j changes between two evaluations at a point that moved by (dx, dy) in
+// dt by delta_j = k_xj dx + k_yj dy - w_j dt, so
+//   cos(theta + delta) = cos theta cos delta - sin theta sin delta,
+//   sin(theta + delta) = sin theta cos delta + cos theta sin delta,
+// with cos delta and sin delta from their Taylor series, |delta| <= kMaxCarriedDelta:
+// truncation below delta^11/11! = 2.5e-19 (sine, to delta^9) and delta^10/10! = 2.8e-17
+// (cosine, to delta^8). Each rotation adds a few units in the last place to the stored pairs;
+// they are evaluated afresh every kCarriedRefresh evaluations, which bounds the drift
+// (tests/wave_kernels_test.cpp measures it against the exact evaluation).
+constexpr double kMaxCarriedDelta = 0.1;   // rad
+constexpr int kCarriedRefresh = 32;        // evaluations
+
+// Rotates the block's stored pairs by delta and sums the elevation; false if some |delta| could
+// exceed kMaxCarriedDelta (from the bound max |k_x|,|k_y| (|dx| + |dy|) + max w |dt|).
+inline bool blockCarried(const WaveKernelInput& in, const PointBlock& b, const double* xs, const double* ys,
+                         double dt, double k_bound, double w_bound, double* __restrict c, double* __restrict s,
+                         double* __restrict eta) {
+  alignas(64) double dx[kB], dy[kB];
+  for (std::size_t l = 0; l < kB; ++l) {
+    dx[l] = b.x[l] - xs[l];
+    dy[l] = b.y[l] - ys[l];
+    if (k_bound * (std::abs(dx[l]) + std::abs(dy[l])) + w_bound * std::abs(dt) > kMaxCarriedDelta) return false;
+  }
+  const std::size_t m = in.count;
+  const double* __restrict kx = in.kx;
+  const double* __restrict ky = in.ky;
+  const double* __restrict omega = in.omega;
+  const double* __restrict amp = in.amp;
+  alignas(64) double sum[kB] = {};
+  for (std::size_t j = 0; j < m; ++j) {
+    const double kxj = kx[j], kyj = ky[j], wdt = omega[j] * dt, aj = amp[j];
+    double* __restrict cj = c + j * kB;
+    double* __restrict sj = s + j * kB;
+#pragma omp simd
+    for (std::size_t l = 0; l < kB; ++l) {
+      const double d = kxj * dx[l] + kyj * dy[l] - wdt;
+      const double d2 = d * d;
+      const double sd = d * (1.0 + d2 * (-1.0 / 6.0 + d2 * (1.0 / 120.0 + d2 * (-1.0 / 5040.0 + d2 * (1.0 / 362880.0)))));
+      const double cd = 1.0 + d2 * (-0.5 + d2 * (1.0 / 24.0 + d2 * (-1.0 / 720.0 + d2 * (1.0 / 40320.0))));
+      const double c0 = cj[l], s0 = sj[l];
+      const double c1 = c0 * cd - s0 * sd;
+      cj[l] = c1;
+      sj[l] = s0 * cd + c0 * sd;
+      sum[l] += aj * c1;
+    }
+  }
+  for (std::size_t l = 0; l < kB; ++l) eta[l] = sum[l] * in.ramp;
+  return true;
+}
+
 }  // namespace
+
+void CarriedPhases::reset() {
+  points = 0;
+  evaluations_since_exact = 0;
+}
+
+void kernelSampleCarried(const WaveKernelInput& in, const double* x, const double* y, const double* z,
+                         std::size_t n, double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
+                         CarriedPhases& state, double* scratch) {
+  const std::size_t m = in.count;
+  if (m < 2 || current_path != WaveKernelPath::kFast) {
+    state.reset();
+    kernelSample(in, x, y, z, n, t, terms, eta_out, pressure_out, nullptr, scratch);
+    return;
+  }
+  const std::size_t blocks = (n + kB - 1) / kB;
+  const bool carry = state.points == n && state.evaluations_since_exact + 1 < kCarriedRefresh;
+  if (!carry) {
+    state.points = n;
+    state.evaluations_since_exact = 0;
+    state.x.resize(blocks * kB);
+    state.y.resize(blocks * kB);
+    state.c.resize(blocks * kB * m);
+    state.s.resize(blocks * kB * m);
+  } else {
+    ++state.evaluations_since_exact;
+  }
+  double k_bound = 0.0, w_bound = 0.0;
+  for (std::size_t j = 0; j < m; ++j) {
+    k_bound = std::max({k_bound, std::abs(in.kx[j]), std::abs(in.ky[j])});
+    w_bound = std::max(w_bound, std::abs(in.omega[j]));
+  }
+  const double dt = t - state.t;
+  PointBlock b;
+  alignas(64) double eta[kB];
+  for (std::size_t block = 0; block < blocks; ++block) {
+    const std::size_t first = block * kB;
+    loadBlock(x, y, z, first, n, b);
+    double* xs = state.x.data() + first;
+    double* ys = state.y.data() + first;
+    double* c = state.c.data() + first * m;
+    double* s = state.s.data() + first * m;
+    const bool carried = carry && blockCarried(in, b, xs, ys, dt, k_bound, w_bound, c, s, eta);
+    if (!carried && !blockPhases(in, b, t, c, s, eta)) {
+      // Out of sinCos()'s range: this block goes the per-point way, and is evaluated afresh next time.
+      samplePointLoops(in, x, y, z, first, b.count, t, terms, eta_out, pressure_out, nullptr, scratch);
+      state.points = 0;
+      continue;
+    }
+    for (std::size_t l = 0; l < kB; ++l) {
+      xs[l] = b.x[l];
+      ys[l] = b.y[l];
+    }
+    finishBlock(in, b, eta, c, s, terms, first, eta_out, pressure_out, nullptr);
+  }
+  state.t = t;
+}
 
 void kernelSample(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
                   double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
                   WaveKinematics* kinematics_out, double* scratch) {
   if (current_path == WaveKernelPath::kReference)
     sampleOn<WaveKernelPath::kReference>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
+  else if (current_path == WaveKernelPath::kPointLoops || n < kPointBlock / 2 || in.count < 2)
+    sampleOn<WaveKernelPath::kPointLoops>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
   else
-    sampleOn<WaveKernelPath::kFast>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
+    sampleBlocked(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
 }
 
 }  // namespace bhydro::detail

@@ -48,6 +48,7 @@ WaveField::WaveField(const WaveFieldSettings& settings, std::vector<WaveComponen
   if (!(settings_.depth > 0.0)) throw Error("water depth must be positive or \"inf\"");
   if (!(settings_.ramp_duration >= 0.0) || !std::isfinite(settings_.ramp_duration))
     throw Error("wave ramp duration must be >= 0 s");
+  detail::WaveKernelArrays constants;
   for (std::size_t j = 0; j < components_.size(); ++j) {
     WaveComponent& c = components_[j];
     if (!std::isfinite(c.amplitude) || c.amplitude < 0.0 || !std::isfinite(c.heading) || !std::isfinite(c.phase)) {
@@ -56,20 +57,39 @@ WaveField::WaveField(const WaveFieldSettings& settings, std::vector<WaveComponen
       throw Error(s.str());
     }
     if (c.wavenumber <= 0.0) c.wavenumber = solveDispersion(c.omega, settings_.depth, settings_.gravity);
-    kx_.push_back(c.wavenumber * std::cos(c.heading));
-    ky_.push_back(c.wavenumber * std::sin(c.heading));
-    k_.push_back(c.wavenumber);
-    amp_.push_back(c.amplitude);
-    omega_.push_back(c.omega);
-    phase_.push_back(c.phase);
-    gk_over_w_.push_back(settings_.gravity * c.wavenumber / c.omega);
-    g_over_w_.push_back(settings_.gravity / c.omega);
-    amp_u_.push_back(c.amplitude * settings_.gravity / c.omega * kx_.back());
-    amp_v_.push_back(c.amplitude * settings_.gravity / c.omega * ky_.back());
-    amp_w_.push_back(c.amplitude * gk_over_w_.back());
+    constants.append(c, settings_.gravity);
     amplitude_bound_ += c.amplitude;
   }
+  kx_ = std::move(constants.kx);
+  ky_ = std::move(constants.ky);
+  k_ = std::move(constants.k);
+  amp_ = std::move(constants.amp);
+  omega_ = std::move(constants.omega);
+  phase_ = std::move(constants.phase);
+  gk_over_w_ = std::move(constants.gk_over_w);
+  g_over_w_ = std::move(constants.g_over_w);
+  amp_u_ = std::move(constants.amp_u);
+  amp_v_ = std::move(constants.amp_v);
+  amp_w_ = std::move(constants.amp_w);
 }
+
+namespace detail {
+
+void WaveKernelArrays::append(const WaveComponent& c, double gravity) {
+  kx.push_back(c.wavenumber * std::cos(c.heading));
+  ky.push_back(c.wavenumber * std::sin(c.heading));
+  k.push_back(c.wavenumber);
+  amp.push_back(c.amplitude);
+  omega.push_back(c.omega);
+  phase.push_back(c.phase);
+  gk_over_w.push_back(gravity * c.wavenumber / c.omega);
+  g_over_w.push_back(gravity / c.omega);
+  amp_u.push_back(c.amplitude * gravity / c.omega * kx.back());
+  amp_v.push_back(c.amplitude * gravity / c.omega * ky.back());
+  amp_w.push_back(c.amplitude * gk_over_w.back());
+}
+
+}  // namespace detail
 
 WaveField WaveField::calm(const WaveFieldSettings& settings) { return WaveField(settings, {}); }
 
@@ -121,6 +141,47 @@ detail::WaveKernelInput kernelInput(const WaveFieldSettings& s, const std::vecto
 }
 
 }  // namespace
+
+namespace detail {
+
+WaveKernelInput WaveKernelArrays::input(const WaveFieldSettings& settings, double ramp) const {
+  return kernelInput(settings, kx, ky, k, amp, omega, phase, gk_over_w, g_over_w, amp_u, amp_v, amp_w, ramp);
+}
+
+namespace {
+
+bool sameComponents(const std::vector<WaveComponent>& a, const std::vector<WaveComponent>& b) {
+  if (a.size() != b.size()) return false;
+  for (std::size_t j = 0; j < a.size(); ++j)
+    if (a[j].amplitude != b[j].amplitude || a[j].omega != b[j].omega || a[j].wavenumber != b[j].wavenumber ||
+        a[j].heading != b[j].heading || a[j].phase != b[j].phase)
+      return false;
+  return true;
+}
+
+bool sameSettings(const WaveFieldSettings& a, const WaveFieldSettings& b) {
+  return a.gravity == b.gravity && a.density == b.density && a.depth == b.depth &&
+         a.ramp_duration == b.ramp_duration && a.above_water == b.above_water;
+}
+
+}  // namespace
+
+void sampleCarried(const WaveField& waves, const double* x, const double* y, const double* z, std::size_t n,
+                   double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
+                   CarriedWaveSample& state) {
+  if (!sameComponents(state.source, waves.components()) || !sameSettings(state.settings, waves.settings())) {
+    state.source = waves.components();
+    state.settings = waves.settings();
+    state.arrays = WaveKernelArrays{};
+    for (const WaveComponent& c : state.source) state.arrays.append(c, state.settings.gravity);
+    state.phases.reset();
+  }
+  state.scratch.resize(3 * state.source.size() + 3);
+  kernelSampleCarried(state.arrays.input(state.settings, waves.ramp(t)), x, y, z, n, t, terms, eta_out,
+                      pressure_out, state.phases, state.scratch.data());
+}
+
+}  // namespace detail
 
 double WaveField::elevation(double x, double y, double t) const {
   double eta = 0.0;
