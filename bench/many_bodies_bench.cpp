@@ -4,9 +4,12 @@
 // force models on 1 or 2 threads. One iteration is one substep of the whole simulation
 // (force models, Bullet's step, the runtime checks); us_per_body is the substep's time over the
 // body count, which should stay flat as the count grows. The bodies are first stepped for
-// 0.1 s (the drops from a few centimetres splash down), then timed.
+// 0.1 s (the drops from a few centimetres splash down), then timed. range(2) = 0 turns off the
+// carried wave phases (WettedSurfaceOptions::carry_phases) of every body's Froude-Krylov model:
+// the ratio of the default against a fresh evaluation at every substep, in the same run.
 #include <benchmark/benchmark.h>
 
+#include "bhydro/froude_krylov_model.h"
 #include "bhydro/scene.h"
 #include "fleet.h"
 
@@ -19,19 +22,22 @@ void BM_FleetSubstep(benchmark::State& state) {
   nlohmann::json scene = demos::fleetScene(bodies);
   scene["threads"] = state.range(1);
   Simulation sim(parseScene(scene.dump(), "fleet.json", BHYDRO_SOURCE_DIR "/demos/scenes"));
+  for (const auto& b : sim.hydro().bodies())
+    if (auto* fk = b->findForceModel<FroudeKrylovModel>()) fk->options().carry_phases = state.range(2) != 0;
   for (int i = 0; i < 24; ++i) sim.step();
   long triangles = 0;
   for (const auto& b : sim.hydro().bodies()) triangles += static_cast<long>(b->hull().triangleCount());
   for (auto _ : state) sim.step();
   state.counters["bodies"] = bodies;
   state.counters["threads"] = static_cast<double>(sim.hydro().threads());
+  state.counters["carry_phases"] = static_cast<double>(state.range(2));
   state.counters["triangles_per_body"] = static_cast<double>(triangles) / bodies;
   state.counters["us_per_body"] = benchmark::Counter(
       bodies, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
 BENCHMARK(BM_FleetSubstep)
-    ->ArgsProduct({{10, 100, 1000}, {1, 2}})
+    ->ArgsProduct({{10, 100, 1000}, {1, 2}, {1, 0}})
     ->Unit(benchmark::kMillisecond)
     ->MeasureProcessCPUTime()
     ->UseRealTime();

@@ -290,12 +290,13 @@ inline bool blockPhases(const WaveKernelInput& in, const PointBlock& b, double t
   alignas(64) double sum[kB] = {};
   alignas(64) double largest[kB] = {};
   for (std::size_t j = 0; j < m; ++j) {
-    const double kxj = kx[j], kyj = ky[j], wt = omega[j] * t, ph = phase[j], aj = amp[j];
+    const double kxj = kx[j], kyj = ky[j], wj = omega[j], ph = phase[j], aj = amp[j];
     double* __restrict cj = c + j * kB;
     double* __restrict sj = s + j * kB;
 #pragma omp simd
     for (std::size_t l = 0; l < kB; ++l) {
-      const double th = kxj * b.x[l] + kyj * b.y[l] - wt + ph;
+      // The expression of phasesCosSin, so that late times (w t ~ 1e5 rad) round alike.
+      const double th = kxj * b.x[l] + kyj * b.y[l] - wj * t + ph;
       largest[l] = largest[l] > std::abs(th) ? largest[l] : std::abs(th);
       double sn, cs;
       sinCos(th, sn, cs);
