@@ -106,10 +106,10 @@ TEST(WaveKernelsTest, DefaultPathMatchesTheReferenceKinematics) {
 // rad in between), then after jumps in time and pose, forwards and backwards: the elevations
 // and pressures at the 450 vertices agree to 1e-10 of the amplitude sum (and of rho g times it;
 // 4e-12 measured, at t ~ 86400 s where the fresh evaluation's own phase rounding is ~1e-11 rad).
-// The forces are compared too; at isolated substeps the clipping amplifies differences of a few
-// units in the last place (the reference path against the previous default differs as much
-// there: up to 4 % at ~6 % of these substeps, an open defect of the clipping, docs/performance.md),
-// so the assertion is on the share of substeps within 1e-9 (94 % measured, 90 % asserted).
+// The forces agree to 1e-9 relative at every substep (5e-11 measured). This test found that the
+// blocked kernels must give a point the same elevation in elevations() and sample() (a crossing's
+// pressure sampled 1 ulp above its own surface came out 0: 4 % force errors at 6 % of the
+// substeps before the fix, wave_kernels.cpp kernelElevations).
 TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
   const TriangleMesh hull = hull896();
   const std::size_t n = hull.vertices.size();
@@ -128,7 +128,6 @@ TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
       return pose;
     };
     double worst_vertex = 0.0, worst_force = 0.0;
-    int compared = 0, close = 0;
     const double scale = sea.amplitudeBound();
     auto compare = [&](double t, const Pose& pose) {
       const Mat3 R = pose.orientation.normalized().toRotationMatrix();
@@ -147,8 +146,6 @@ TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
       const Wrench wf = fresh.integrate(pose, sea, t, fresh_options);
       const double d = std::max(relativeDifference(wc.force, wf.force), relativeDifference(wc.moment, wf.moment));
       worst_force = std::max(worst_force, d);
-      ++compared;
-      if (d < 1e-9) ++close;
     };
     const double dt = 1.0 / 240.0;
     for (int step = 0; step <= 2400; ++step) compare(step * dt, poseAt(step * dt));
@@ -161,9 +158,9 @@ TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
       for (int step = 1; step <= 40; ++step) compare(t + step * dt, poseAt(t + step * dt));
     }
     EXPECT_LT(worst_vertex, 1e-10) << "depth " << depth;
-    EXPECT_GT(close, 0.9 * compared) << "depth " << depth;
-    std::cout << "depth " << depth << ": vertices, largest scaled difference " << worst_vertex << "; forces within 1e-9 at "
-              << close << " of " << compared << " substeps, largest " << worst_force << "\n";
+    EXPECT_LT(worst_force, 1e-9) << "depth " << depth;
+    std::cout << "depth " << depth << ": vertices, largest scaled difference " << worst_vertex
+              << "; forces and moments, largest relative difference " << worst_force << "\n";
   }
 }
 

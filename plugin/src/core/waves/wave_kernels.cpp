@@ -76,11 +76,16 @@ void elevationsBlocked(const WaveKernelInput& in, const double* x, const double*
 WaveKernelPath waveKernelPath() { return current_path; }
 void setWaveKernelPath(WaveKernelPath path) { current_path = path; }
 
+// Elevations and pressures go the blocked way for any number of points, so that elevations()
+// and sample() give a point the same elevation to the last bit whatever else is in the batch
+// (each lane sums its components in the same order): the wetted surface samples the pressure at
+// a crossing at z = the elevation its iterations found, which must not come out 1 ulp above the
+// sample's own elevation (dry, pressure 0). Kinematics (one point at a time) take the point loops.
 void kernelElevations(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
                       double* eta_out, double* scratch) {
   if (current_path == WaveKernelPath::kReference)
     elevationsOn<WaveKernelPath::kReference>(in, x, y, n, t, eta_out, scratch);
-  else if (current_path == WaveKernelPath::kPointLoops || n < kPointBlock / 2)
+  else if (current_path == WaveKernelPath::kPointLoops)
     elevationsOn<WaveKernelPath::kPointLoops>(in, x, y, n, t, eta_out, scratch);
   else
     elevationsBlocked(in, x, y, n, t, eta_out, scratch);
@@ -569,7 +574,7 @@ void kernelSample(const WaveKernelInput& in, const double* x, const double* y, c
                   WaveKinematics* kinematics_out, double* scratch) {
   if (current_path == WaveKernelPath::kReference)
     sampleOn<WaveKernelPath::kReference>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
-  else if (current_path == WaveKernelPath::kPointLoops || n < kPointBlock / 2 || in.count < 2)
+  else if (current_path == WaveKernelPath::kPointLoops || kinematics_out != nullptr || in.count < 2)
     sampleOn<WaveKernelPath::kPointLoops>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
   else
     sampleBlocked(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
