@@ -264,7 +264,7 @@ void sampleOn(const WaveKernelInput& in, const double* x, const double* y, const
 // its sine and cosine and the elevation. A short last block repeats its first point.
 constexpr std::size_t kB = kPointBlock;
 
-// The points of one block, padded, and whether every phase stayed within sinCos()'s range.
+// The points of one block, the last block padded with its first point.
 struct PointBlock {
   alignas(64) double x[kB], y[kB], z[kB];
   std::size_t count = 0;
