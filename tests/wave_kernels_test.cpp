@@ -164,6 +164,31 @@ TEST(WaveKernelsTest, CarriedPhasesMatchTheFreshEvaluationOverManySubsteps) {
   }
 }
 
+// Beyond sinCos()'s range (phases above 1e6 rad: t = 3e6 s) a point takes the C library's sine
+// and cosine whichever batch it is in: elevations() and sample() give the same elevation to the
+// last bit for points mixed with in-range ones, and both agree with the reference path to 1e-12
+// of the amplitude sum.
+TEST(WaveKernelsTest, PointsBeyondTheFastRangeAgreeInEveryBatch) {
+  const WaveField sea = directionalSea(kInfiniteDepth, AboveWaterModel::kWheeler);
+  const std::size_t n = 21;
+  std::vector<double> x(n), y(n), z(n, -0.3), eta_e(n), eta_s(n), p_s(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    x[i] = i % 3 == 0 ? 4.0e6 + i : 1.5 * i;  // every third point far away
+    y[i] = -0.7 * i;
+  }
+  const double t = 3.0e6 + 0.37;
+  sea.elevations(x.data(), y.data(), n, t, eta_e.data());
+  sea.sample(x.data(), y.data(), z.data(), n, t, PressureTerms{}, eta_s.data(), p_s.data());
+  std::vector<double> eta_r(n);
+  onReferencePath([&] { sea.elevations(x.data(), y.data(), n, t, eta_r.data()); return 0; });
+  for (std::size_t i = 0; i < n; ++i) {
+    EXPECT_EQ(eta_e[i], eta_s[i]) << "point " << i;
+    EXPECT_LT(std::abs(eta_e[i] - eta_r[i]), 1e-12 * sea.amplitudeBound()) << "point " << i;
+    const double single = sea.elevation(x[i], y[i], t);
+    EXPECT_EQ(single, eta_e[i]) << "point " << i;
+  }
+}
+
 // The kernel itself: after the first call the elevations and pressures at 40 points moving
 // slowly come from rotated pairs (the state counts the rotations), and agree with a fresh
 // evaluation to 1e-12 of the amplitude sum (elevation) and of rho g times it (pressure).

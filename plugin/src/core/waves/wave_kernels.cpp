@@ -69,7 +69,7 @@ void elevationsOn(const WaveKernelInput& in, const double* x, const double* y, s
 }
 
 void elevationsBlocked(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
-                       double* eta_out, double* scratch);  // the default path, below
+                       double* eta_out);  // the default path, below
 
 }  // namespace
 
@@ -88,7 +88,7 @@ void kernelElevations(const WaveKernelInput& in, const double* x, const double* 
   else if (current_path == WaveKernelPath::kPointLoops)
     elevationsOn<WaveKernelPath::kPointLoops>(in, x, y, n, t, eta_out, scratch);
   else
-    elevationsBlocked(in, x, y, n, t, eta_out, scratch);
+    elevationsBlocked(in, x, y, n, t, eta_out);
 }
 
 // Velocity potential of each component: Phi_j = (g A_j / w_j) f_j(z) sin(theta_j), with
@@ -282,9 +282,11 @@ inline void loadBlock(const double* x, const double* y, const double* z, std::si
 }
 
 // Pass over the components: cos and sin of theta_j at the block's points into c, s (component
-// major, kB per component), the elevation sum into eta. Returns false if a phase left the range
-// of sinCos() (the caller then takes the per-point path, whose fallback is the C library's).
-inline bool blockPhases(const WaveKernelInput& in, const PointBlock& b, double t, double* __restrict c,
+// major, kB per component), the elevation sum into eta. A point with a phase beyond sinCos()'s
+// range (a very long simulation time or a far-away point) takes the C library's sine and cosine
+// for all its components, summed in the same order: whichever block it falls in, a point gets
+// the same values (elevations() and sample() agree to the last bit).
+inline void blockPhases(const WaveKernelInput& in, const PointBlock& b, double t, double* __restrict c,
                         double* __restrict s, double* __restrict eta) {
   const std::size_t m = in.count;
   const double* __restrict kx = in.kx;
@@ -310,18 +312,24 @@ inline bool blockPhases(const WaveKernelInput& in, const PointBlock& b, double t
       sum[l] += aj * cs;
     }
   }
-  bool in_range = true;
   for (std::size_t l = 0; l < kB; ++l) {
+    if (largest[l] > kMaxFastPhase) {
+      sum[l] = 0.0;
+      for (std::size_t j = 0; j < m; ++j) {
+        const double th = kx[j] * b.x[l] + ky[j] * b.y[l] - omega[j] * t + phase[j];
+        c[j * kB + l] = std::cos(th);
+        s[j * kB + l] = std::sin(th);
+        sum[l] += amp[j] * c[j * kB + l];
+      }
+    }
     eta[l] = sum[l] * in.ramp;
-    in_range = in_range && largest[l] <= kMaxFastPhase;
   }
-  return in_range;
 }
 
 thread_local std::vector<double> block_scratch;
 
 void elevationsBlocked(const WaveKernelInput& in, const double* x, const double* y, std::size_t n, double t,
-                       double* eta_out, double* scratch) {
+                       double* eta_out) {
   block_scratch.resize(2 * kB * in.count);
   double* c = block_scratch.data();
   double* s = c + kB * in.count;
@@ -329,10 +337,7 @@ void elevationsBlocked(const WaveKernelInput& in, const double* x, const double*
   alignas(64) double eta[kB];
   for (std::size_t first = 0; first < n; first += kB) {
     loadBlock(x, y, nullptr, first, n, b);
-    if (!blockPhases(in, b, t, c, s, eta)) {
-      elevationsOn<WaveKernelPath::kPointLoops>(in, x + first, y + first, b.count, t, eta_out + first, scratch);
-      continue;
-    }
+    blockPhases(in, b, t, c, s, eta);
     for (std::size_t l = 0; l < b.count; ++l) eta_out[first + l] = eta[l];
   }
 }
@@ -431,18 +436,9 @@ void finishBlock(const WaveKernelInput& in, const PointBlock& b, const double* e
   }
 }
 
-// The per-point path for one block whose phases left sinCos()'s range.
-void samplePointLoops(const WaveKernelInput& in, const double* x, const double* y, const double* z,
-                      std::size_t first, std::size_t count, double t, const PressureTerms& terms, double* eta_out,
-                      double* pressure_out, WaveKinematics* kinematics_out, double* scratch) {
-  sampleOn<WaveKernelPath::kPointLoops>(in, x + first, y + first, z + first, count, t, terms, eta_out + first,
-                                        pressure_out ? pressure_out + first : nullptr,
-                                        kinematics_out ? kinematics_out + first : nullptr, scratch);
-}
-
 void sampleBlocked(const WaveKernelInput& in, const double* x, const double* y, const double* z, std::size_t n,
                    double t, const PressureTerms& terms, double* eta_out, double* pressure_out,
-                   WaveKinematics* kinematics_out, double* scratch) {
+                   WaveKinematics* kinematics_out) {
   const std::size_t m = in.count;
   block_scratch.resize(2 * kB * m);
   double* c = block_scratch.data();
@@ -451,10 +447,7 @@ void sampleBlocked(const WaveKernelInput& in, const double* x, const double* y, 
   alignas(64) double eta[kB];
   for (std::size_t first = 0; first < n; first += kB) {
     loadBlock(x, y, z, first, n, b);
-    if (!blockPhases(in, b, t, c, s, eta)) {
-      samplePointLoops(in, x, y, z, first, b.count, t, terms, eta_out, pressure_out, kinematics_out, scratch);
-      continue;
-    }
+    blockPhases(in, b, t, c, s, eta);
     finishBlock(in, b, eta, c, s, terms, first, eta_out, pressure_out, kinematics_out);
   }
 }
@@ -553,13 +546,7 @@ void kernelSampleCarried(const WaveKernelInput& in, const double* x, const doubl
     double* ys = state.y.data() + first;
     double* c = state.c.data() + first * m;
     double* s = state.s.data() + first * m;
-    const bool carried = carry && blockCarried(in, b, xs, ys, dt, k_bound, w_bound, c, s, eta);
-    if (!carried && !blockPhases(in, b, t, c, s, eta)) {
-      // Out of sinCos()'s range: this block goes the per-point way, and is evaluated afresh next time.
-      samplePointLoops(in, x, y, z, first, b.count, t, terms, eta_out, pressure_out, nullptr, scratch);
-      state.points = 0;
-      continue;
-    }
+    if (!(carry && blockCarried(in, b, xs, ys, dt, k_bound, w_bound, c, s, eta))) blockPhases(in, b, t, c, s, eta);
     for (std::size_t l = 0; l < kB; ++l) {
       xs[l] = b.x[l];
       ys[l] = b.y[l];
@@ -577,7 +564,7 @@ void kernelSample(const WaveKernelInput& in, const double* x, const double* y, c
   else if (current_path == WaveKernelPath::kPointLoops || kinematics_out != nullptr || in.count < 2)
     sampleOn<WaveKernelPath::kPointLoops>(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
   else
-    sampleBlocked(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out, scratch);
+    sampleBlocked(in, x, y, z, n, t, terms, eta_out, pressure_out, kinematics_out);
 }
 
 }  // namespace bhydro::detail
