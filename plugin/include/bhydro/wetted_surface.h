@@ -12,9 +12,6 @@
 #include "bhydro/waves.h"
 
 namespace bhydro {
-namespace detail {
-struct CarriedWaveSample;  // plugin/src/core/waves/wave_kernels.h
-}
 
 // One straight piece of the instantaneous waterline (the cut of a hull triangle by the wave
 // surface), world axes.
@@ -97,8 +94,10 @@ class WettedSurfaceIntegrator {
                WettedSurfaceStats* stats);
   bool wetPolygon(std::size_t triangle, WetPolygon& out) const;
 
-  // Owner of the carried wave phases (WettedSurfaceOptions::carry_phases); a copy of the
+  // The carried wave phases (WettedSurfaceOptions::carry_phases; wetted_surface.cpp, around
+  // plugin/src/core/waves/wave_kernels.h's CarriedWaveSample) and their owner: a copy of the
   // integrator starts without any.
+  struct CarriedSample;
   struct CarriedPhasesOwner {
     CarriedPhasesOwner();
     ~CarriedPhasesOwner();
@@ -106,7 +105,7 @@ class WettedSurfaceIntegrator {
     CarriedPhasesOwner& operator=(const CarriedPhasesOwner&);
     CarriedPhasesOwner(CarriedPhasesOwner&&) noexcept;
     CarriedPhasesOwner& operator=(CarriedPhasesOwner&&) noexcept;
-    std::unique_ptr<detail::CarriedWaveSample> sample;
+    std::unique_ptr<CarriedSample> sample;
   };
 
   TriangleMesh hull_;

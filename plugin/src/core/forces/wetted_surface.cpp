@@ -8,6 +8,10 @@
 
 namespace bhydro {
 
+struct WettedSurfaceIntegrator::CarriedSample {
+  detail::CarriedWaveSample state;
+};
+
 WettedSurfaceIntegrator::CarriedPhasesOwner::CarriedPhasesOwner() = default;
 WettedSurfaceIntegrator::CarriedPhasesOwner::~CarriedPhasesOwner() = default;
 WettedSurfaceIntegrator::CarriedPhasesOwner::CarriedPhasesOwner(const CarriedPhasesOwner&) {}
@@ -58,9 +62,9 @@ void WettedSurfaceIntegrator::prepare(const Pose& pose, const WaveField& waves, 
     z_[i] = world_[i].z();
   }
   if (options.carry_phases && !waves.isCalm()) {
-    if (!carried_.sample) carried_.sample = std::make_unique<detail::CarriedWaveSample>();
+    if (!carried_.sample) carried_.sample = std::make_unique<CarriedSample>();
     detail::sampleCarried(waves, x_.data(), y_.data(), z_.data(), n, t, options.terms, eta_.data(), p_.data(),
-                          *carried_.sample);
+                          carried_.sample->state);
   } else {
     waves.sample(x_.data(), y_.data(), z_.data(), n, t, options.terms, eta_.data(), p_.data());
   }
