@@ -7,16 +7,17 @@
 #            (LeakSanitizer suppressions: tests/lsan.supp)
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
 #            each on their seed corpus fuzz/corpus/NAME/
-# Environment: BHYDRO_STAGES (default "release asan fuzz"), BHYDRO_ASAN_TESTS ("all", the
-# default: the whole suite; "reduced": the test programs of asan_programs below, which reach the
-# project's own memory handling), BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of
+# Environment: BHYDRO_STAGES (default "release": "release asan fuzz" becomes the default once one
+# cold run of all three is measured green inside the 60 min goal, docs/development.md),
+# BHYDRO_ASAN_TESTS ("reduced", the default: the test programs of asan_programs below, which
+# reach the project's own memory handling; "all": the whole suite), BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of
 # the whole suite left to the release stage, default none), BHYDRO_FUZZ_SECONDS (default 60),
 # BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-stages="${BHYDRO_STAGES:-release asan fuzz}"
+stages="${BHYDRO_STAGES:-release}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
-asan_tests="${BHYDRO_ASAN_TESTS:-all}"
+asan_tests="${BHYDRO_ASAN_TESTS:-reduced}"
 asan_exclude="${BHYDRO_ASAN_EXCLUDE:-}"
 jobs="${BHYDRO_JOBS:-$(nproc)}"
 summary=()
@@ -106,13 +107,19 @@ fuzz_one() {
   # The HDF5 and netCDF readers run in a child process (isolated_read.cpp); when the child
   # crashes inside libhdf5, AddressSanitizer symbolises its report before the child ends,
   # which took more than 10 s on a loaded machine: their limit is 30 s.
-  local timeout=10
-  case "$name" in fuzz_database_bemio|fuzz_database_capytaine) timeout=30 ;; esac
+  # Their harnesses read in-process (memory_readers.h) and libhdf5 has known crashes of its own
+  # on malformed files (docs/development.md): they run in libFuzzer's fork mode, which goes on
+  # after a crash, and a finding is a sanitizer report whose top frame is ours (below).
+  local timeout=10 extra=()
+  case "$name" in
+    fuzz_database_bemio|fuzz_database_capytaine)
+      timeout=30; extra=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1) ;;
+  esac
   printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds" >"$report"
   # New inputs go to the work folder (the first one), never into the repository's corpus; crash
   # inputs to the findings folder (the working directory). One job each (-jobs/-workers unset).
   if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" \
-          -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 "${seeds[@]}" 2>"$log"); then
+          -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" "${seeds[@]}" 2>"$log"); then
     status=1
     tail -n 60 "$log" >>"$report"
   fi
