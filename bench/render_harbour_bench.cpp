@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <ctime>
+#include <functional>
 #include <map>
 #include <memory>
 #include <string>
@@ -27,7 +28,8 @@ struct Harbour {
   std::shared_ptr<const render::SceneLook> look;
   render::Frame frame() const { return render::captureFrame(*sim, look); }
   explicit Harbour(int w, int h, int samples, render::RenderQuality quality = render::RenderQuality::kHigh,
-                   bool shadows = true, bool splashes = true, bool foam = true, bool time_passes = false) {
+                   bool shadows = true, bool splashes = true, bool foam = true, bool time_passes = false,
+                   const std::function<void(render::RenderSettings&)>& adjust = {}) {
     const SceneDef scene = demos::loadDemoScene(*demos::findDemo("harbour"));
     sim = std::make_unique<Simulation>(scene);
     for (int i = 0; i < 300; ++i) sim->step();  // waves ramped up, boat under way
@@ -42,6 +44,7 @@ struct Harbour {
     s.time_passes = time_passes;
     s.sun_elevation_deg = scene.render.sun_elevation_deg;
     s.sun_azimuth_deg = scene.render.sun_azimuth_deg;
+    if (adjust) adjust(s);
     look = render::captureLook(*sim);
     renderer = std::make_unique<render::SceneRenderer>(look, s);
     rig = std::make_unique<render::CameraRig>(scene.render.camera, *look);
@@ -136,6 +139,22 @@ BENCHMARK(BM_HarbourPasses)
     ->Args({2, 4})  // high, 4x (the default)
     ->Args({2, 0})  // high, no multisampling
     ->Args({0, 0})  // low (no multisampling)
+    ->Unit(benchmark::kMillisecond)->UseRealTime();
+
+// The speed-ups of issue 14's performance target, each against the code it replaces in the
+// same run (so the ratio holds whatever the load): the frame loop at high, 4x (the default),
+// with the lever of index range(0) off (range(1) = 0) or on (1). Levers:
+//   0: the solids' colour resolved once for the water and the sky (RenderSettings::resolve_solids)
+void BM_HarbourLever(benchmark::State& state) {
+  const int lever = int(state.range(0));
+  const bool on = state.range(1) != 0;
+  Harbour h(1280, 720, 4, render::RenderQuality::kHigh, true, true, true, false, [&](render::RenderSettings& s) {
+    if (lever == 0) s.resolve_solids = on;
+  });
+  runFrameLoop(state, h);
+}
+BENCHMARK(BM_HarbourLever)
+    ->Args({0, 0})->Args({0, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What the frame description costs: captureFrame() per frame (body states, moorings, holes),

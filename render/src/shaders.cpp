@@ -101,6 +101,11 @@ namespace {
 // The solids drawn before the sea and the sky (multisampled, SAMPLES a pixel; 1: not): colour
 // (linear, tone-mapped) and depth per sample, read by the water and the sky, which compose
 // each pixel themselves, sample by sample (SceneRenderer::render).
+// RESOLVED (with SAMPLES > 1): the solids' colour is also given resolved, one texel a pixel
+// (uSolidResolved: glBlitFramebuffer's average of the samples, over a colour cleared to 0, so
+// rgb = sum of the solid samples' colours / SAMPLES and alpha = the fraction of the samples a
+// solid covers), and the programs read it instead of each sample's colour: one sRGB decode a
+// pixel instead of SAMPLES.
 #define SOLIDS                                                                         \
   "#if SAMPLES > 1\n"                                                                  \
   "uniform sampler2DMS uSolidColor;\n"                                                 \
@@ -110,6 +115,9 @@ namespace {
   "uniform sampler2D uSolidColor;\n"                                                   \
   "uniform sampler2D uSolidDepth;\n"                                                   \
   "#define FETCH(t, p, s) texelFetch(t, p, 0)\n"                                       \
+  "#endif\n"                                                                           \
+  "#if RESOLVED\n"                                                                     \
+  "uniform sampler2D uSolidResolved;\n"                                                \
   "#endif\n"
 
 }  // namespace
@@ -139,10 +147,16 @@ void main() {
   vec3 c = toDisplay(d.z >= 0.0 ? skyColor(d) : mix(kDepths, kHorizon, exp(d.z * 25.0)));
   // Each sample: the solid drawn there, or the sky (the multisample resolve, done here).
   ivec2 px = ivec2(gl_FragCoord.xy);
+#if RESOLVED
+  // The resolved solids are premultiplied by their cover: exactly the average below.
+  vec4 solid = texelFetch(uSolidResolved, px, 0);
+  fragColor = vec4(solid.rgb + (1.0 - solid.a) * c, 1.0);
+#else
   vec3 sum = vec3(0.0);
   for (int s = 0; s < SAMPLES; ++s)
     sum += FETCH(uSolidDepth, px, s).r < 1.0 ? FETCH(uSolidColor, px, s).rgb : c;
   fragColor = vec4(sum / float(SAMPLES), 1.0);
+#endif
 })";
 
 // Water. Per vertex: position, the normal of the simulated waves (from the grid), the foam, the
@@ -389,6 +403,21 @@ void main() {
   // is done here too).
   vec3 overSolid = toDisplay(A + B * T);
   vec3 overBed = toDisplay(A + B * Tbed) + bed * keep * Tbed;
+#if RESOLVED
+  // The samples counted by kind (no solid, a solid in front of the water, one under it) and
+  // composed with the solids' mean colour, resolved (its rgb / its cover): the same sum as
+  // below wherever the solid samples of a pixel share one colour (everywhere but where two
+  // solids' edges cross), with one colour fetch instead of SAMPLES.
+  float none = 0.0, front = 0.0;
+  for (int s = 0; s < SAMPLES; ++s) {
+    none += solidDepth[s] >= 1.0 ? 1.0 : 0.0;
+    front += solidDepth[s] < gl_FragCoord.z ? 1.0 : 0.0;
+  }
+  vec4 resolved = texelFetch(uSolidResolved, px, 0);
+  vec3 solid = resolved.rgb / max(resolved.a, 1e-3);
+  float under = float(SAMPLES) - none - front;
+  vec3 sum = none * overBed + front * solid + under * (overSolid + solid * keep * T);
+#else
   vec3 sum = vec3(0.0);
   for (int s = 0; s < SAMPLES; ++s) {
     if (solidDepth[s] >= 1.0) {
@@ -398,6 +427,7 @@ void main() {
       sum += solidDepth[s] < gl_FragCoord.z ? solid : overSolid + solid * keep * T;
     }
   }
+#endif
   fragColor = vec4(sum / float(SAMPLES), 1.0);
 })";
 
@@ -497,7 +527,8 @@ std::array<DetailWave, kDetailWaveCount> detailWaves(double wind_x, double wind_
 std::string withHeader(const char* source, const ProgramOptions& o) {
   auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
   return "#version 330 core\n" + define("SAMPLES", o.samples < 1 ? 1 : o.samples) + define("SHADOWS", o.shadows) +
-         define("DETAIL", o.detail) + define("SCENE_DEPTH", o.scene_depth) + define("BED", o.bed) + source;
+         define("DETAIL", o.detail) + define("SCENE_DEPTH", o.scene_depth) + define("BED", o.bed) +
+         define("RESOLVED", o.resolved && o.samples > 1) + source;
 }
 
 }  // namespace bhydro::render::shaders

@@ -38,6 +38,10 @@ struct RenderSettings {
   bool shadows = true;              // sun shadow map (medium, high)
   bool splashes = true;             // splash and spray particles (medium, high)
   bool foam = true;                 // crest foam (medium, high); hull and wake foam (all)
+  // With multisampling: the solids' colour resolved once (glBlitFramebuffer) into a texture of
+  // one texel a pixel that the water and the sky read, instead of each sample's colour
+  // (docs/performance-render.md). Off only to measure against the per-sample reads.
+  bool resolve_solids = true;
   // Measurements only (bench/render_harbour_bench.cpp): glFinish() after each pass and time it
   // (SceneRenderer::passTimes()). Serialises the CPU side with llvmpipe's threads: slower.
   bool time_passes = false;
