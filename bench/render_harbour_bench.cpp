@@ -142,19 +142,26 @@ BENCHMARK(BM_HarbourPasses)
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // The speed-ups of issue 14's performance target, each against the code it replaces in the
-// same run (so the ratio holds whatever the load): the frame loop at high, 4x (the default),
-// with the lever of index range(0) off (range(1) = 0) or on (1). Levers:
-//   0: the solids' colour resolved once for the water and the sky (RenderSettings::resolve_solids)
+// same run (so the ratio holds whatever the load; --benchmark_enable_random_interleaving mixes
+// the repetitions): the frame loop at 1280 x 720 with the lever of index range(0) off
+// (range(1) = 0) or on (1); range(2) = 1: each pass timed (RenderSettings::time_passes, as
+// BM_HarbourPasses). Levers:
+//   0: high, 4x: the solids' colour read at two samples a pixel (RenderSettings::two_colour_reads)
+//   1: low: the foam's mean cover instead of its streaks (off: RenderSettings::low_foam_streaks)
 void BM_HarbourLever(benchmark::State& state) {
   const int lever = int(state.range(0));
   const bool on = state.range(1) != 0;
-  Harbour h(1280, 720, 4, render::RenderQuality::kHigh, true, true, true, false, [&](render::RenderSettings& s) {
-    if (lever == 0) s.resolve_solids = on;
-  });
+  const auto quality = lever == 1 ? render::RenderQuality::kLow : render::RenderQuality::kHigh;
+  Harbour h(1280, 720, lever == 1 ? 0 : 4, quality, true, true, true, state.range(2) != 0,
+            [&](render::RenderSettings& s) {
+              if (lever == 0) s.two_colour_reads = on;
+              if (lever == 1) s.low_foam_streaks = !on;
+            });
   runFrameLoop(state, h);
 }
 BENCHMARK(BM_HarbourLever)
-    ->Args({0, 0})->Args({0, 1})
+    ->Args({0, 0, 0})->Args({0, 1, 0})->Args({1, 0, 0})->Args({1, 1, 0})
+    ->Args({0, 0, 1})->Args({0, 1, 1})->Args({1, 0, 1})->Args({1, 1, 1})
     ->Unit(benchmark::kMillisecond)->UseRealTime();
 
 // What the frame description costs: captureFrame() per frame (body states, moorings, holes),

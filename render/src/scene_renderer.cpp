@@ -176,9 +176,6 @@ struct SceneRenderer::Impl {
   // the picture they compose at one sample a pixel, with its own depth (the water's).
   GLuint solid_fbo = 0, solid_color = 0, solid_depth = 0, picture_fbo = 0, picture_color = 0, picture_depth = 0;
   GLenum solid_target = GL_TEXTURE_2D;
-  // With multisampling (RenderSettings::resolve_solids): the solids' colour averaged over the
-  // samples, one texel a pixel (premultiplied by the cover: the solids' colour is cleared to 0).
-  GLuint resolved_fbo = 0, resolved_color = 0;
   // The flat sea bed shaded by the water instead of drawn (a level plane under calm water).
   int bed = -1;
   double bed_z = 0.0;
@@ -245,18 +242,6 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, m.solid_target, m.solid_depth, 0);
   if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
     throw Error("OpenGL: the solids' framebuffer is incomplete");
-  if (m.samples > 0 && settings_.resolve_solids) {
-    glGenTextures(1, &m.resolved_color);
-    glBindTexture(GL_TEXTURE_2D, m.resolved_color);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_SRGB8_ALPHA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glGenFramebuffers(1, &m.resolved_fbo);
-    glBindFramebuffer(GL_FRAMEBUFFER, m.resolved_fbo);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, m.resolved_color, 0);
-    if (glCheckFramebufferStatus(GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
-      throw Error("OpenGL: the resolved solids' framebuffer is incomplete");
-  }
   glGenFramebuffers(1, &m.picture_fbo);
   glGenRenderbuffers(1, &m.picture_color);
   glGenRenderbuffers(1, &m.picture_depth);
@@ -347,7 +332,8 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
   o.detail = m.detail;
   o.scene_depth = m.scene_depth;
   o.bed = m.bed >= 0;
-  o.resolved = m.resolved_fbo != 0;
+  o.two_colour_reads = settings_.two_colour_reads;
+  o.foam_streaks = q != RenderQuality::kLow || settings_.low_foam_streaks;
   m.sky = gl::buildProgram("sky", shaders::kSkyVertex, shaders::withHeader(shaders::kSkyFragment, o));
   m.water = gl::buildProgram("water", shaders::withHeader(shaders::kWaterVertex, o),
                              shaders::withHeader(shaders::kWaterFragment, o));
@@ -374,11 +360,10 @@ SceneRenderer::~SceneRenderer() {
   glDeleteVertexArrays(1, &m.spray_vao);
   m.shadow.reset();
   for (GLuint program : {m.sky, m.water, m.solid, m.spray, m.depth_only}) glDeleteProgram(program);
-  const GLuint framebuffers[] = {m.solid_fbo, m.picture_fbo, m.resolved_fbo},
-               textures[] = {m.solid_color, m.solid_depth, m.resolved_color},
+  const GLuint framebuffers[] = {m.solid_fbo, m.picture_fbo}, textures[] = {m.solid_color, m.solid_depth},
                renderbuffers[] = {m.picture_color, m.picture_depth};
-  glDeleteFramebuffers(3, framebuffers);  // names 0 are ignored
-  glDeleteTextures(3, textures);
+  glDeleteFramebuffers(2, framebuffers);
+  glDeleteTextures(2, textures);
   glDeleteRenderbuffers(2, renderbuffers);
 }
 
@@ -415,7 +400,6 @@ void setMatrix(GLuint program, const char* name, const Eigen::Matrix4f& m) {
 void setSolids(GLuint program) {
   glUniform1i(glGetUniformLocation(program, "uSolidDepth"), 2);
   glUniform1i(glGetUniformLocation(program, "uSolidColor"), 3);
-  glUniform1i(glGetUniformLocation(program, "uSolidResolved"), 4);
 }
 
 }  // namespace
@@ -559,17 +543,11 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   m.clock.mark("shadow map");
 
   // The solids, multisampled. Their colour is read only where their depth says a solid was
-  // drawn: only the depth is cleared, unless the colour is resolved (then to 0, so that the
-  // average over a pixel's samples is premultiplied by the solids' cover).
+  // drawn: only the depth is cleared.
   glBindFramebuffer(GL_FRAMEBUFFER, m.solid_fbo);
   glViewport(0, 0, w, h);
   glEnable(GL_FRAMEBUFFER_SRGB);
-  if (m.resolved_fbo) {
-    glClearColor(0.0f, 0.0f, 0.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  } else {
-    glClear(GL_DEPTH_BUFFER_BIT);
-  }
+  glClear(GL_DEPTH_BUFFER_BIT);
   glDisable(GL_CULL_FACE);
   m.clock.mark("clear");
 
@@ -650,15 +628,6 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
 
   m.clock.mark("solids");
 
-  if (m.resolved_fbo) {
-    // The multisample resolve of the solids' colour (averaged in linear space: sRGB buffers
-    // with GL_FRAMEBUFFER_SRGB on).
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, m.solid_fbo);
-    glBindFramebuffer(GL_DRAW_FRAMEBUFFER, m.resolved_fbo);
-    glBlitFramebuffer(0, 0, w, h, 0, 0, w, h, GL_COLOR_BUFFER_BIT, GL_NEAREST);
-    m.clock.mark("solids' resolve");
-  }
-
   // The picture, one sample a pixel: the water and then the sky compose each pixel from the
   // solids' samples (textures 2 and 3), so that only the solids are multisampled.
   glBindFramebuffer(GL_FRAMEBUFFER, m.picture_fbo);
@@ -667,8 +636,6 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
   glBindTexture(m.solid_target, m.solid_depth);
   glActiveTexture(GL_TEXTURE3);
   glBindTexture(m.solid_target, m.solid_color);
-  glActiveTexture(GL_TEXTURE4);
-  glBindTexture(GL_TEXTURE_2D, m.resolved_color);
   glActiveTexture(GL_TEXTURE0);
   m.clock.mark("picture clear");
 

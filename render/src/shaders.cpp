@@ -101,11 +101,6 @@ namespace {
 // The solids drawn before the sea and the sky (multisampled, SAMPLES a pixel; 1: not): colour
 // (linear, tone-mapped) and depth per sample, read by the water and the sky, which compose
 // each pixel themselves, sample by sample (SceneRenderer::render).
-// RESOLVED (with SAMPLES > 1): the solids' colour is also given resolved, one texel a pixel
-// (uSolidResolved: glBlitFramebuffer's average of the samples, over a colour cleared to 0, so
-// rgb = sum of the solid samples' colours / SAMPLES and alpha = the fraction of the samples a
-// solid covers), and the programs read it instead of each sample's colour: one sRGB decode a
-// pixel instead of SAMPLES.
 #define SOLIDS                                                                         \
   "#if SAMPLES > 1\n"                                                                  \
   "uniform sampler2DMS uSolidColor;\n"                                                 \
@@ -116,8 +111,22 @@ namespace {
   "uniform sampler2D uSolidDepth;\n"                                                   \
   "#define FETCH(t, p, s) texelFetch(t, p, 0)\n"                                       \
   "#endif\n"                                                                           \
-  "#if RESOLVED\n"                                                                     \
-  "uniform sampler2D uSolidResolved;\n"                                                \
+  /* TWO_READS: the solids' colour read at two of a pixel's samples, the first and the last \
+     a solid covers (their depth says which), and their mean used for every solid sample,  \
+     instead of a read (and an sRGB decode) per sample; exact wherever the solid samples of \
+     a pixel have one colour, or two in equal shares (an edge between two solids halves a  \
+     pixel); the cover itself (solid or not, in front of the water or under it) stays per  \
+     sample. */                                                                          \
+  "#if SAMPLES > 1 && TWO_READS\n"                                                      \
+  "vec3 solidColour(ivec2 px, float depth[SAMPLES]) {\n"                               \
+  "  int first = 0, last = 0;\n"                                                        \
+  "  for (int s = SAMPLES - 1; s >= 0; --s) if (depth[s] < 1.0) first = s;\n"          \
+  "  for (int s = 0; s < SAMPLES; ++s) if (depth[s] < 1.0) last = s;\n"                \
+  "  return 0.5 * (FETCH(uSolidColor, px, first).rgb + FETCH(uSolidColor, px, last).rgb);\n" \
+  "}\n"                                                                                \
+  "#define SOLID_COLOUR(px, depth, s) solid_mean\n"                                     \
+  "#else\n"                                                                            \
+  "#define SOLID_COLOUR(px, depth, s) FETCH(uSolidColor, px, s).rgb\n"                \
   "#endif\n"
 
 }  // namespace
@@ -147,16 +156,14 @@ void main() {
   vec3 c = toDisplay(d.z >= 0.0 ? skyColor(d) : mix(kDepths, kHorizon, exp(d.z * 25.0)));
   // Each sample: the solid drawn there, or the sky (the multisample resolve, done here).
   ivec2 px = ivec2(gl_FragCoord.xy);
-#if RESOLVED
-  // The resolved solids are premultiplied by their cover: exactly the average below.
-  vec4 solid = texelFetch(uSolidResolved, px, 0);
-  fragColor = vec4(solid.rgb + (1.0 - solid.a) * c, 1.0);
-#else
-  vec3 sum = vec3(0.0);
-  for (int s = 0; s < SAMPLES; ++s)
-    sum += FETCH(uSolidDepth, px, s).r < 1.0 ? FETCH(uSolidColor, px, s).rgb : c;
-  fragColor = vec4(sum / float(SAMPLES), 1.0);
+  float depth[SAMPLES];
+  for (int s = 0; s < SAMPLES; ++s) depth[s] = FETCH(uSolidDepth, px, s).r;
+#if SAMPLES > 1 && TWO_READS
+  vec3 solid_mean = solidColour(px, depth);
 #endif
+  vec3 sum = vec3(0.0);
+  for (int s = 0; s < SAMPLES; ++s) sum += depth[s] < 1.0 ? SOLID_COLOUR(px, depth, s) : c;
+  fragColor = vec4(sum / float(SAMPLES), 1.0);
 })";
 
 // Water. Per vertex: position, the normal of the simulated waves (from the grid), the foam, the
@@ -382,13 +389,19 @@ void main() {
   // Foam: white water, broken into streaks and patches by three slow ripples at odd angles and
   // scales (2.9, 1.9, 1.15 m); the more foam, the more of the pattern is covered. Where a pixel
   // is too coarse for the pattern it is replaced by its mean cover.
+  // Without FOAM_STREAKS (low) the foam is a plain white cover where it is thick, without the
+  // streaks: their three ripples are a fifth of the low water's cost (docs/performance-render.md).
   if (vFoam > 0.0) {
+#if FOAM_STREAKS
     vec2 p = vPos.xy;
     float pattern = (fastSin(dot(p, vec2(2.0, 0.9)) + 0.6 * uTime) + fastSin(dot(p, vec2(-1.1, 3.1)) - 0.4 * uTime) +
                      fastSin(dot(p, vec2(4.6, -2.9)) + 0.9 * uTime)) / 6.0 + 0.5;
     float patterned = smoothstep(1.0 - vFoam, 1.25 - 0.8 * vFoam, pattern) * min(1.0, 2.5 * vFoam);
     float resolved = clamp(1.15 / (6.0 * footprint) - 0.5, 0.0, 1.0);
     float cover = mix(0.8 * vFoam, patterned, resolved);
+#else
+    float cover = 0.85 * smoothstep(0.3, 0.6, vFoam);  // white where the foam is thick, an edge, no streaks
+#endif
     vec3 foam = vec3(0.85) * (0.45 * (0.5 + 0.5 * n.z) + 0.8 * kSunColor * nl * lit);
     A = mix(A, foam, cover);
     B *= 1.0 - cover;
@@ -403,31 +416,18 @@ void main() {
   // is done here too).
   vec3 overSolid = toDisplay(A + B * T);
   vec3 overBed = toDisplay(A + B * Tbed) + bed * keep * Tbed;
-#if RESOLVED
-  // The samples counted by kind (no solid, a solid in front of the water, one under it) and
-  // composed with the solids' mean colour, resolved (its rgb / its cover): the same sum as
-  // below wherever the solid samples of a pixel share one colour (everywhere but where two
-  // solids' edges cross), with one colour fetch instead of SAMPLES.
-  float none = 0.0, front = 0.0;
-  for (int s = 0; s < SAMPLES; ++s) {
-    none += solidDepth[s] >= 1.0 ? 1.0 : 0.0;
-    front += solidDepth[s] < gl_FragCoord.z ? 1.0 : 0.0;
-  }
-  vec4 resolved = texelFetch(uSolidResolved, px, 0);
-  vec3 solid = resolved.rgb / max(resolved.a, 1e-3);
-  float under = float(SAMPLES) - none - front;
-  vec3 sum = none * overBed + front * solid + under * (overSolid + solid * keep * T);
-#else
+#if SAMPLES > 1 && TWO_READS
+  vec3 solid_mean = solidColour(px, solidDepth);
+#endif
   vec3 sum = vec3(0.0);
   for (int s = 0; s < SAMPLES; ++s) {
     if (solidDepth[s] >= 1.0) {
       sum += overBed;
     } else {
-      vec3 solid = FETCH(uSolidColor, px, s).rgb;
+      vec3 solid = SOLID_COLOUR(px, solidDepth, s);
       sum += solidDepth[s] < gl_FragCoord.z ? solid : overSolid + solid * keep * T;
     }
   }
-#endif
   fragColor = vec4(sum / float(SAMPLES), 1.0);
 })";
 
@@ -528,7 +528,7 @@ std::string withHeader(const char* source, const ProgramOptions& o) {
   auto define = [](const char* name, int value) { return std::string("#define ") + name + " " + std::to_string(value) + "\n"; };
   return "#version 330 core\n" + define("SAMPLES", o.samples < 1 ? 1 : o.samples) + define("SHADOWS", o.shadows) +
          define("DETAIL", o.detail) + define("SCENE_DEPTH", o.scene_depth) + define("BED", o.bed) +
-         define("RESOLVED", o.resolved && o.samples > 1) + source;
+         define("TWO_READS", o.two_colour_reads) + define("FOAM_STREAKS", o.foam_streaks) + source;
 }
 
 }  // namespace bhydro::render::shaders

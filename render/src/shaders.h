@@ -26,7 +26,8 @@ struct ProgramOptions {
   bool detail = false;       // DETAIL: the water's render-only detail waves
   bool scene_depth = false;  // SCENE_DEPTH: the water absorbs down to the solid or bed along the ray
   bool bed = false;          // BED: the water shades a flat sea bed at z = uBedZ
-  bool resolved = false;     // RESOLVED: the solids' colour also resolved, one texel a pixel (SAMPLES > 1)
+  bool two_colour_reads = false;  // TWO_READS: the solids' colour read at two samples a pixel (SAMPLES > 1)
+  bool foam_streaks = true;  // FOAM_STREAKS: the foam broken into streaks (else its mean cover)
 };
 // The water's render-only detail waves at time t (uDetailWave and uDetailSlope of kWaterFragment):
 // six short gravity waves, wavelengths 0.4 m x 1.6^i (0.4 to 4.2 m), each of steepness a k = 0.09,

@@ -44,9 +44,11 @@ VideoWriter::VideoWriter(const std::string& path, int width, int height, double 
   cmd << "ffmpeg -nostdin -loglevel error -y -f rawvideo -pix_fmt rgb24 -s " << width << "x" << height
       << " -framerate " << fps << " -i - ";
   if (ext == ".mp4")
-    // superfast: 15 ms of CPU a 1280 x 720 frame against veryfast's 20, files 1.6 times larger
-    // (docs/performance-render.md).
-    cmd << "-c:v libx264 -preset superfast -crf 21 -pix_fmt yuv420p -movflags +faststart ";
+    // ultrafast: ffmpeg is a process of its own on the cores that draw. For the harbour at
+    // 1280 x 720 it takes 37 % less CPU than superfast (10 against 17 ms a frame) at the same
+    // fidelity (PSNR 38.9 dB against the raw frames, both at crf 21), files 2.2 times larger
+    // (about 5.6 Mbit/s; docs/performance-render.md).
+    cmd << "-c:v libx264 -preset ultrafast -crf 21 -pix_fmt yuv420p -movflags +faststart ";
   else  // one palette for the clip, dithered: small files, no banding in the sky
     cmd << "-filter_complex \"split[a][b];[a]palettegen=stats_mode=diff[p];[b][p]paletteuse=dither=bayer:bayer_scale=4\" "
            "-loop 0 ";

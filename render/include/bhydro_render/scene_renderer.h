@@ -38,10 +38,12 @@ struct RenderSettings {
   bool shadows = true;              // sun shadow map (medium, high)
   bool splashes = true;             // splash and spray particles (medium, high)
   bool foam = true;                 // crest foam (medium, high); hull and wake foam (all)
-  // With multisampling: the solids' colour resolved once (glBlitFramebuffer) into a texture of
-  // one texel a pixel that the water and the sky read, instead of each sample's colour
-  // (docs/performance-render.md). Off only to measure against the per-sample reads.
-  bool resolve_solids = true;
+  // With multisampling: the water and the sky read the solids' colour at two samples a pixel
+  // (the first and the last a solid covers) instead of at each (docs/rendering.md,
+  // "Multisampling"). Off only to measure against the reads per sample.
+  bool two_colour_reads = true;
+  // Measurements only: `low` keeps the foam's streaks (which it drops for speed).
+  bool low_foam_streaks = false;
   // Measurements only (bench/render_harbour_bench.cpp): glFinish() after each pass and time it
   // (SceneRenderer::passTimes()). Serialises the CPU side with llvmpipe's threads: slower.
   bool time_passes = false;
