@@ -18,9 +18,10 @@
 namespace bhydro::render {
 
 // What the look costs (docs/performance-render.md): kLow draws the waves, Fresnel sky and glitter,
-// hull and wake foam only; kMedium adds the render-only detail waves, crest foam, splashes and a
-// 1024-texel shadow map; kHigh a 2048-texel shadow map and the sea bed and hulls seen through
-// water that absorbs along the view ray (the scene's depth).
+// hull and wake foam (a plain cover, without its streaks) only; kMedium adds the foam's streaks,
+// the render-only detail waves, crest foam, splashes and a 1024-texel shadow map; kHigh a
+// 2048-texel shadow map and the sea bed and hulls seen through water that absorbs along the view
+// ray (the scene's depth).
 enum class RenderQuality { kLow, kMedium, kHigh };
 // "low", "medium", "high"; anything else is a bhydro::Error naming `what` and the value.
 RenderQuality parseRenderQuality(const std::string& text, const std::string& what);
