@@ -286,6 +286,57 @@ TEST(RenderLook, ShadowsDarkenTheDeckUnderTheWheelhouse) {
     EXPECT_NEAR(pixel_luminance(shaded, 2.3, y), pixel_luminance(lit, 2.3, y), 3.0);
 }
 
+// The solids' colour read at two samples a pixel (RenderSettings::two_colour_reads) against one
+// read per sample, at 4x multisampling: the boat seen against the pier's pilings, half in front
+// of the water, half under it, so the pixels along the hull's waterline and its edges against the
+// pilings mix samples of every kind. The two compositions are the same where a pixel's solid
+// samples share one colour, or two in equal shares; stated bounds: a mean difference under 0.3 of
+// 255 per channel and under 1 % of the pixels more than 8 levels apart (the harbour clip at
+// t = 15 s: 0.03 and 0.16 %, docs/performance-render.md).
+TEST(RenderLook, TwoColourReadsComposeTheSolidsAsEachSampleDoes) {
+  const SceneDef scene = parseScene(R"({
+    "waves": {"type": "regular", "amplitude": 0.3, "period": 4.0}, "dt": 0.01,
+    "bodies": [{"name": "boat", "mesh": "meshes/harbour_boat.obj", "mass": 3580, "cg": [-0.49, 0, 0.05]}],
+    "static": [{"name": "piling", "shape": "cylinder", "radius": 0.25, "height": 6.0, "position": [2.0, 2.5, 0.0]},
+               {"name": "piling2", "shape": "cylinder", "radius": 0.25, "height": 6.0, "position": [-1.5, 2.7, 0.0]}]
+  })", "boat", BHYDRO_SOURCE_DIR);
+  Simulation sim(scene);
+  const auto look = captureLook(sim);
+  const Camera cam = lookAt(Vec3(-4.0, -9.0, 3.0), Vec3(0.5, 1.0, 0.3));
+  auto render = [&](bool two_reads) {
+    RenderSettings s;
+    s.width = kW;
+    s.height = kH;
+    s.samples = 4;
+    s.two_colour_reads = two_reads;
+    SceneRenderer renderer(look, s);
+    return renderer.render(captureFrame(sim, look), cam);
+  };
+  const Image each = render(false), two = render(true);
+  double sum = 0.0;
+  int far_apart = 0, differ = 0;
+  for (std::size_t i = 0; i < each.rgb.size(); i += 3) {
+    int worst = 0;
+    for (int c = 0; c < 3; ++c) {
+      const int d = std::abs(int(each.rgb[i + c]) - int(two.rgb[i + c]));
+      sum += d;
+      worst = std::max(worst, d);
+    }
+    far_apart += worst > 8;
+    differ += worst > 0;
+  }
+  const double pixels = double(each.rgb.size() / 3);
+  EXPECT_LT(sum / double(each.rgb.size()), 0.3);
+  EXPECT_LT(far_apart / pixels, 0.01);
+  // Not vacuous: the scene has pixels whose samples mix (edges), where the two may differ.
+  EXPECT_GT(differ, 0);
+  if (std::getenv("BHYDRO_LOOK_DEBUG")) {
+    std::printf("mean %.3f, over 8: %d, differ: %d of %.0f\n", sum / double(each.rgb.size()), far_apart, differ, pixels);
+    writePng(each, "/tmp/rl/reads_each.png");
+    writePng(two, "/tmp/rl/reads_two.png");
+  }
+}
+
 TEST(RenderLook, QualityNamesAreStrict) {
   EXPECT_EQ(parseRenderQuality("low", "--quality"), RenderQuality::kLow);
   EXPECT_EQ(parseRenderQuality("medium", "--quality"), RenderQuality::kMedium);
