@@ -390,7 +390,7 @@ void main() {
   // scales (2.9, 1.9, 1.15 m); the more foam, the more of the pattern is covered. Where a pixel
   // is too coarse for the pattern it is replaced by its mean cover.
   // Without FOAM_STREAKS (low) the foam is a plain white cover where it is thick, without the
-  // streaks: their three ripples are a fifth of the low water's cost (docs/performance-render.md).
+  // streaks: they were 17 % of a low frame (docs/performance-render.md).
   if (vFoam > 0.0) {
 #if FOAM_STREAKS
     vec2 p = vPos.xy;
