@@ -332,6 +332,8 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
   o.detail = m.detail;
   o.scene_depth = m.scene_depth;
   o.bed = m.bed >= 0;
+  o.two_colour_reads = settings_.two_colour_reads;
+  o.foam_streaks = q != RenderQuality::kLow || settings_.low_foam_streaks;
   m.sky = gl::buildProgram("sky", shaders::kSkyVertex, shaders::withHeader(shaders::kSkyFragment, o));
   m.water = gl::buildProgram("water", shaders::withHeader(shaders::kWaterVertex, o),
                              shaders::withHeader(shaders::kWaterFragment, o));

@@ -18,9 +18,10 @@
 namespace bhydro::render {
 
 // What the look costs (docs/performance-render.md): kLow draws the waves, Fresnel sky and glitter,
-// hull and wake foam only; kMedium adds the render-only detail waves, crest foam, splashes and a
-// 1024-texel shadow map; kHigh a 2048-texel shadow map and the sea bed and hulls seen through
-// water that absorbs along the view ray (the scene's depth).
+// hull and wake foam (a plain cover, without its streaks) only; kMedium adds the foam's streaks,
+// the render-only detail waves, crest foam, splashes and a 1024-texel shadow map; kHigh a
+// 2048-texel shadow map and the sea bed and hulls seen through water that absorbs along the view
+// ray (the scene's depth).
 enum class RenderQuality { kLow, kMedium, kHigh };
 // "low", "medium", "high"; anything else is a bhydro::Error naming `what` and the value.
 RenderQuality parseRenderQuality(const std::string& text, const std::string& what);
@@ -38,6 +39,12 @@ struct RenderSettings {
   bool shadows = true;              // sun shadow map (medium, high)
   bool splashes = true;             // splash and spray particles (medium, high)
   bool foam = true;                 // crest foam (medium, high); hull and wake foam (all)
+  // With multisampling: the water and the sky read the solids' colour at two samples a pixel
+  // (the first and the last a solid covers) instead of at each (docs/rendering.md,
+  // "Multisampling"). Off only to measure against the reads per sample.
+  bool two_colour_reads = true;
+  // Measurements only: `low` keeps the foam's streaks (which it drops for speed).
+  bool low_foam_streaks = false;
   // Measurements only (bench/render_harbour_bench.cpp): glFinish() after each pass and time it
   // (SceneRenderer::passTimes()). Serialises the CPU side with llvmpipe's threads: slower.
   bool time_passes = false;
