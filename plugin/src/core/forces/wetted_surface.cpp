@@ -226,7 +226,9 @@ void WettedSurfaceIntegrator::prepare(const Pose& pose, const WaveField& waves, 
     // on the surface to the tolerance the same pass gives its pressure (kernelSampleOnSurface),
     // so a crossing is not evaluated again for it.
     const bool pressure_from_search = detail::substepLevers().crossing_pressure_from_search;
-    const detail::WaveKernelInput in = detail::cachedInput(waves, t, scratch.state);
+    // The lattice interpolates every elevation: the exact kernels' per-component constants (1.6 %
+    // of a fleet substep when taken anyway, docs/performance.md) are not needed then.
+    const detail::WaveKernelInput in = lattice ? detail::WaveKernelInput{} : detail::cachedInput(waves, t, scratch.state);
     std::vector<std::size_t>& open = open_edges_;
     open.resize(nc);
     for (std::size_t i = 0; i < nc; ++i) open[i] = i;

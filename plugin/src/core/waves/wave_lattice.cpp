@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "bhydro/error.h"
@@ -64,6 +65,9 @@ struct LatticeConstants {
   std::vector<double> step_cx, step_sx, step_cy, step_sy;  // cos, sin of kx h and ky h
   int levels = 0;
   std::vector<double> f, fz;  // level major: the profile and its sinh twin at z' = -m h
+  // Level major, then component: (A f, A g kx f / w, A g ky f / w, A g k fz / w) of component j
+  // at level m in coef[(m * components + j) * 4 + 0..3], the four sums' weights (build()).
+  std::vector<double> coef;
 
   bool matches(const WaveField& waves, double h) const {
     if (h != spacing || source.size() != waves.components().size()) return false;
@@ -115,6 +119,7 @@ struct LatticeConstants {
     const std::size_t m = source.size();
     f.resize(static_cast<std::size_t>(nz) * m);
     fz.resize(static_cast<std::size_t>(nz) * m);
+    coef.resize(static_cast<std::size_t>(nz) * m * 4);
     const bool deep = deepWater(settings);
     const double d = settings.depth;
     for (int level = levels; level < nz; ++level) {
@@ -131,6 +136,11 @@ struct LatticeConstants {
         }
         f[static_cast<std::size_t>(level) * m + j] = fj;
         fz[static_cast<std::size_t>(level) * m + j] = fzj;
+        double* c = coef.data() + (static_cast<std::size_t>(level) * m + j) * 4;
+        c[0] = amp[j] * fj;
+        c[1] = amp_u[j] * fj;
+        c[2] = amp_v[j] * fj;
+        c[3] = amp_w[j] * fzj;
       }
     }
     levels = nz;
@@ -171,6 +181,59 @@ inline double bicubic(const double* grid, int nx, int a, int b, const double wx[
     v += wy[r] * (wx[0] * row[0] + wx[1] * row[1] + wx[2] * row[2] + wx[3] * row[3]);
   }
   return v;
+}
+
+// Eight doubles, one AVX-512 register where this file is built with -march=native on such a
+// machine (two AVX or four SSE2 registers elsewhere): the GCC and clang vector extension.
+typedef double Lanes8 __attribute__((vector_size(64)));
+constexpr std::size_t kNodeBlock = 8;
+
+typedef double Lanes4 __attribute__((vector_size(32)));
+inline Lanes4 splat4(double x) { return Lanes4{x, x, x, x}; }
+inline Lanes4 load4(const double* p) {
+  Lanes4 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+inline Lanes8 splat8(double x) { return Lanes8{x, x, x, x, x, x, x, x}; }
+inline Lanes8 load8(const double* p) {
+  Lanes8 v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void store8(double* p, const Lanes8& v) { std::memcpy(p, &v, sizeof v); }
+
+// The pressure lattice's four sums P, U, V, W (build()) at levels [first, first + L) of the 8
+// nodes [q0, q0 + 8), summed over the components with their 4 L accumulators in registers. The
+// first lattice looped over components outside, levels and nodes inside, and so loaded and
+// stored every accumulator once per component and level (10 memory operations per 4
+// multiply-adds: 14 % of a fleet substep, docs/performance.md); here each component costs two
+// loads of node phasors and 4 L broadcast weights. Per node the same products are added in the
+// same (component) order.
+template <int L>
+void levelSums(const double* nc, const double* ns, std::size_t stride, std::size_t m, std::size_t q0, const double* coef,
+               int first, double* P, double* U, double* V, double* W) {
+  Lanes8 p[L], u[L], v[L], w[L];
+  for (int l = 0; l < L; ++l) p[l] = u[l] = v[l] = w[l] = splat8(0.0);
+  for (std::size_t j = 0; j < m; ++j) {
+    const Lanes8 c = load8(nc + j * stride + q0);
+    const Lanes8 s = load8(ns + j * stride + q0);
+    for (int l = 0; l < L; ++l) {
+      const double* a = coef + ((static_cast<std::size_t>(first + l)) * m + j) * 4;
+      p[l] += splat8(a[0]) * c;
+      u[l] += splat8(a[1]) * c;
+      v[l] += splat8(a[2]) * c;
+      w[l] += splat8(a[3]) * s;
+    }
+  }
+  for (int l = 0; l < L; ++l) {
+    const std::size_t o = static_cast<std::size_t>(first + l) * stride + q0;
+    store8(P + o, p[l]);
+    store8(U + o, u[l]);
+    store8(V + o, v[l]);
+    store8(W + o, w[l]);
+  }
 }
 
 int nodesCovering(double extent, double h) {
@@ -263,48 +326,83 @@ void WaveLattice::build(const WaveField& waves, double t, const WaveLatticeDef& 
   x0_ = 0.5 * (xmin + xmax) - 0.5 * h * (nx_ - 1);
   y0_ = 0.5 * (ymin + ymax) - 0.5 * h * (ny_ - 1);
   const std::size_t nxy = static_cast<std::size_t>(nx_) * ny_;
+  // Rows of node values padded to whole blocks of levelSums().
+  const std::size_t stride = (nxy + kNodeBlock - 1) / kNodeBlock * kNodeBlock;
   const std::size_t m = k.source.size();
   checkLatticeSize(nxy, m, h, "horizontal");
 
-  // Node phasors, component major: cos and sin of theta_j at node (a, b).
+  // Node phasors, component major: cos and sin of theta_j at node (a, b), at j * stride + b nx + a.
   std::vector<double>& nc = tls_node_cos;
   std::vector<double>& ns = tls_node_sin;
   std::vector<double>& axis = tls_axis;
-  nc.resize(m * nxy);
-  ns.resize(m * nxy);
-  axis.resize(2 * static_cast<std::size_t>(nx_ + ny_));
-  double* ax_c = axis.data();
+  nc.resize(m * stride);
+  ns.resize(m * stride);
+  // The axes' phasors, node major and component minor (x node a of component j at a m + j), so
+  // that each recurrence step runs over all components at once: the first lattice stepped one
+  // component at a time, a chain of dependent multiplies through memory (the largest part of
+  // build() once the sums were blocked).
+  const std::size_t axis_nodes = static_cast<std::size_t>(nx_ + ny_);
+  axis.resize(2 * axis_nodes * m + 2 * axis_nodes);
+  double* AXc = axis.data();
+  double* AXs = AXc + static_cast<std::size_t>(nx_) * m;
+  double* AYc = AXs + static_cast<std::size_t>(nx_) * m;
+  double* AYs = AYc + static_cast<std::size_t>(ny_) * m;
+  double* ax_c = AYs + static_cast<std::size_t>(ny_) * m;  // one component's, contiguous
   double* ax_s = ax_c + nx_;
   double* ay_c = ax_s + nx_;
   double* ay_s = ay_c + ny_;
-  eta_.assign(nxy, 0.0);
   for (std::size_t j = 0; j < m; ++j) {
-    sinCosAnyPhase(k.kx[j] * x0_ - k.omega[j] * t + k.phase[j], ax_s[0], ax_c[0]);
-    sinCosAnyPhase(k.ky[j] * y0_, ay_s[0], ay_c[0]);
-    for (int a = 1; a < nx_; ++a) {
-      ax_c[a] = ax_c[a - 1] * k.step_cx[j] - ax_s[a - 1] * k.step_sx[j];
-      ax_s[a] = ax_s[a - 1] * k.step_cx[j] + ax_c[a - 1] * k.step_sx[j];
+    sinCosAnyPhase(k.kx[j] * x0_ - k.omega[j] * t + k.phase[j], AXs[j], AXc[j]);
+    sinCosAnyPhase(k.ky[j] * y0_, AYs[j], AYc[j]);
+  }
+  // exp(i k (x + h)) = exp(i k x) exp(i k h), angle addition.
+  auto step = [m](double* c, double* s, int nodes, const double* __restrict step_c, const double* __restrict step_s) {
+    for (int a = 1; a < nodes; ++a) {
+      const double* __restrict pc = c + static_cast<std::size_t>(a - 1) * m;
+      const double* __restrict ps = s + static_cast<std::size_t>(a - 1) * m;
+      double* __restrict qc = c + static_cast<std::size_t>(a) * m;
+      double* __restrict qs = s + static_cast<std::size_t>(a) * m;
+#pragma omp simd
+      for (std::size_t j = 0; j < m; ++j) {
+        qc[j] = pc[j] * step_c[j] - ps[j] * step_s[j];
+        qs[j] = ps[j] * step_c[j] + pc[j] * step_s[j];
+      }
     }
-    for (int b = 1; b < ny_; ++b) {
-      ay_c[b] = ay_c[b - 1] * k.step_cy[j] - ay_s[b - 1] * k.step_sy[j];
-      ay_s[b] = ay_s[b - 1] * k.step_cy[j] + ay_c[b - 1] * k.step_sy[j];
+  };
+  step(AXc, AXs, nx_, k.step_cx.data(), k.step_sx.data());
+  step(AYc, AYs, ny_, k.step_cy.data(), k.step_sy.data());
+  for (std::size_t j = 0; j < m; ++j) {
+    for (int a = 0; a < nx_; ++a) {
+      ax_c[a] = AXc[static_cast<std::size_t>(a) * m + j];
+      ax_s[a] = AXs[static_cast<std::size_t>(a) * m + j];
     }
-    double* __restrict cj = nc.data() + j * nxy;
-    double* __restrict sj = ns.data() + j * nxy;
-    double* __restrict eta = eta_.data();
-    const double aj = k.amp[j] * ramp;
+    for (int b = 0; b < ny_; ++b) {
+      ay_c[b] = AYc[static_cast<std::size_t>(b) * m + j];
+      ay_s[b] = AYs[static_cast<std::size_t>(b) * m + j];
+    }
+    double* __restrict cj = nc.data() + j * stride;
+    double* __restrict sj = ns.data() + j * stride;
+    for (std::size_t q = nxy; q < stride; ++q) cj[q] = sj[q] = 0.0;
     for (int b = 0; b < ny_; ++b) {
       const double cb = ay_c[b], sb = ay_s[b];
       double* __restrict crow = cj + static_cast<std::size_t>(b) * nx_;
       double* __restrict srow = sj + static_cast<std::size_t>(b) * nx_;
-      double* __restrict erow = eta + static_cast<std::size_t>(b) * nx_;
 #pragma omp simd
       for (int a = 0; a < nx_; ++a) {
         crow[a] = ax_c[a] * cb - ax_s[a] * sb;
         srow[a] = ax_s[a] * cb + ax_c[a] * sb;
-        erow[a] += aj * crow[a];
       }
     }
+  }
+  // eta = sum_j r A_j cos(theta_j) at the nodes, eight nodes at a time over the components (the
+  // accumulators in registers, as in levelSums()).
+  eta_.resize(nxy);
+  for (std::size_t q0 = 0; q0 < stride; q0 += kNodeBlock) {
+    Lanes8 e = splat8(0.0);
+    for (std::size_t j = 0; j < m; ++j) e += splat8(k.amp[j] * ramp) * load8(nc.data() + j * stride + q0);
+    double block[kNodeBlock];
+    store8(block, e);
+    for (std::size_t q = q0; q < std::min(q0 + kNodeBlock, nxy); ++q) eta_[q] = block[q - q0];
   }
   elevations(x, y, n, eta_out);
 
@@ -319,40 +417,36 @@ void WaveLattice::build(const WaveField& waves, double t, const WaveLatticeDef& 
   if (wave_terms) {
     k.ensureLevels(nz_);
     // Sums P = sum A f cos, U, V = sum (A g kx,y / w) f cos, W = sum (A g k / w) fz sin at every
-    // node, level major.
-    const std::size_t nodes = static_cast<std::size_t>(nz_) * nxy;
+    // node, level major (rows of `stride`), four levels at a time.
     std::vector<double>& sums = tls_sums;
-    sums.assign(4 * nodes, 0.0);
+    sums.resize(4 * static_cast<std::size_t>(nz_) * stride);
+    const std::size_t level_block = static_cast<std::size_t>(nz_) * stride;
     double* __restrict P = sums.data();
-    double* __restrict U = P + nodes;
-    double* __restrict V = U + nodes;
-    double* __restrict W = V + nodes;
-    for (std::size_t j = 0; j < m; ++j) {
-      const double* __restrict cj = nc.data() + j * nxy;
-      const double* __restrict sj = ns.data() + j * nxy;
-      for (int level = 0; level < nz_; ++level) {
-        const double f = k.f[static_cast<std::size_t>(level) * m + j];
-        const double fz = k.fz[static_cast<std::size_t>(level) * m + j];
-        const double ap = k.amp[j] * f, au = k.amp_u[j] * f, av = k.amp_v[j] * f, aw = k.amp_w[j] * fz;
-        const std::size_t o = static_cast<std::size_t>(level) * nxy;
-#pragma omp simd
-        for (std::size_t q = 0; q < nxy; ++q) {
-          P[o + q] += ap * cj[q];
-          U[o + q] += au * cj[q];
-          V[o + q] += av * cj[q];
-          W[o + q] += aw * sj[q];
+    double* __restrict U = P + level_block;
+    double* __restrict V = U + level_block;
+    double* __restrict W = V + level_block;
+    for (std::size_t q0 = 0; q0 < stride; q0 += kNodeBlock)
+      for (int first = 0; first < nz_; first += 4) {
+        switch (std::min(4, nz_ - first)) {
+          case 4: levelSums<4>(nc.data(), ns.data(), stride, m, q0, k.coef.data(), first, P, U, V, W); break;
+          case 3: levelSums<3>(nc.data(), ns.data(), stride, m, q0, k.coef.data(), first, P, U, V, W); break;
+          case 2: levelSums<2>(nc.data(), ns.data(), stride, m, q0, k.coef.data(), first, P, U, V, W); break;
+          default: levelSums<1>(nc.data(), ns.data(), stride, m, q0, k.coef.data(), first, P, U, V, W); break;
         }
       }
-    }
     // Seed paper eq. (3) without -rho g z: D = -rho dPhi/dt - 1/2 rho |grad Phi|^2,
-    // dPhi/dt = -g r P, grad Phi = r (U, V, W).
+    // dPhi/dt = -g r P, grad Phi = r (U, V, W). Stored node major, the nz levels of a node
+    // together (wave_pressure_[q nz + level]), so that pressures() interpolates all four levels
+    // of its stencil in one vector.
     const double rho = settings.density, g = settings.gravity;
-    for (std::size_t q = 0; q < nodes; ++q) {
-      double d = 0.0;
-      if (terms.dynamic) d += rho * g * ramp * P[q];
-      if (terms.quadratic) d -= 0.5 * rho * ramp * ramp * (U[q] * U[q] + V[q] * V[q] + W[q] * W[q]);
-      wave_pressure_[q] = d;
-    }
+    for (int level = 0; level < nz_; ++level)
+      for (std::size_t q = 0; q < nxy; ++q) {
+        const std::size_t o = static_cast<std::size_t>(level) * stride + q;
+        double d = 0.0;
+        if (terms.dynamic) d += rho * g * ramp * P[o];
+        if (terms.quadratic) d -= 0.5 * rho * ramp * ramp * (U[o] * U[o] + V[o] * V[o] + W[o] * W[o]);
+        wave_pressure_[q * static_cast<std::size_t>(nz_) + static_cast<std::size_t>(level)] = d;
+      }
   }
   if (pressure_out) pressures(x, y, z, n, terms, eta_out, pressure_out);
 }
@@ -379,7 +473,7 @@ void WaveLattice::sample(const double* x, const double* y, const double* z, std:
 void WaveLattice::pressures(const double* x, const double* y, const double* z, std::size_t n,
                             const PressureTerms& terms, const double* eta_at, double* pressure_out) const {
   const double inv_h = 1.0 / h_;
-  const std::size_t nxy = static_cast<std::size_t>(nx_) * ny_;
+  const std::size_t nz = static_cast<std::size_t>(nz_);
   for (std::size_t i = 0; i < n; ++i) {
     const double eta = eta_at[i];
     const double zi = z[i];
@@ -393,8 +487,16 @@ void WaveLattice::pressures(const double* x, const double* y, const double* z, s
       const int a = cubicStencil((x[i] - x0_) * inv_h, nx_, wx);
       const int b = cubicStencil((y[i] - y0_) * inv_h, ny_, wy);
       const int c = cubicStencil(-stretchedDepth(zi, eta) * inv_h, nz_, wz);
-      for (int l = 0; l < 4; ++l)
-        p += wz[l] * bicubic(wave_pressure_.data() + static_cast<std::size_t>(c + l) * nxy, nx_, a, b, wx, wy);
+      // The four levels c .. c+3 of each of the 16 nodes lie together: one 4-lane multiply-add
+      // per node, then the levels' weights.
+      Lanes4 sum = splat4(0.0);
+      for (int r = 0; r < 4; ++r) {
+        const double* row = wave_pressure_.data() + (static_cast<std::size_t>(b + r) * nx_ + a) * nz + c;
+        const Lanes4 in_row = splat4(wx[0]) * load4(row) + splat4(wx[1]) * load4(row + nz) +
+                              splat4(wx[2]) * load4(row + 2 * nz) + splat4(wx[3]) * load4(row + 3 * nz);
+        sum += splat4(wy[r]) * in_row;
+      }
+      p += wz[0] * sum[0] + wz[1] * sum[1] + wz[2] * sum[2] + wz[3] * sum[3];
     }
     pressure_out[i] = p;
   }
