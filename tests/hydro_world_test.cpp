@@ -223,7 +223,9 @@ struct CrowdRun {
   std::string csv;
   std::vector<double> final_state;
 };
-CrowdRun crowdRun(int threads) {
+// `lattice`: every body's Froude-Krylov on the lattice wave path (forces.wave_sampling), whose
+// scratch is per thread and reused by whichever bodies a thread takes.
+CrowdRun crowdRun(int threads, bool lattice = false) {
   std::ostringstream scene;
   scene << R"({"water": {"depth": 8}, "dt": 0.0041666666666666666, "duration": 2.0, "threads": )" << threads << R"(,
     "waves": {"type": "irregular", "hs": 1.0, "tp": 4.5, "components": 40, "spreading": 4, "seed": 7},
@@ -233,6 +235,7 @@ CrowdRun crowdRun(int threads) {
     const double x = 1.1 * (i % 4), y = 1.1 * (i / 4), z = 0.3 + 0.25 * (i % 3);
     if (i > 0) scene << ",";
     scene << R"({"name": "b)" << i << R"(", "position": [)" << x << ", " << y << ", " << z << "], ";
+    if (lattice) scene << R"("forces": {"wave_sampling": "lattice"}, )";
     if (i % 2 == 0)
       scene << R"("mass": 120, "mesh": {"generator": "box", "length": 0.9, "beam": 0.7, "draft": 0.25, "freeboard": 0.25, "nx": 4, "ny": 3, "nz": 2}})";
     else
@@ -260,16 +263,29 @@ CrowdRun crowdRun(int threads) {
   return run;
 }
 
-// Issue 13: the bodies' force models run in parallel, and the run is the same byte for byte on
-// 1, 2 and 4 threads (contacts included: Bullet's step stays on one thread).
-TEST(HydroWorldTest, ParallelForcesGiveTheSameCsvBytesOnOneTwoAndFourThreads) {
-  const CrowdRun one = crowdRun(1);
+// The run on 2 and 4 threads against `one`, byte for byte and to the last bit.
+void expectTheSameOnTwoAndFourThreads(const CrowdRun& one, bool lattice) {
   EXPECT_GT(one.csv.size(), 100000u);
   for (const int threads : {2, 4}) {
-    const CrowdRun many = crowdRun(threads);
+    const CrowdRun many = crowdRun(threads, lattice);
     EXPECT_TRUE(many.csv == one.csv) << threads << " threads: the CSV differs";
     EXPECT_TRUE(many.final_state == one.final_state) << threads << " threads: a final state differs in its last bits";
   }
+}
+
+// Issue 13: the bodies' force models run in parallel, and the run is the same byte for byte on
+// 1, 2 and 4 threads (contacts included: Bullet's step stays on one thread).
+TEST(HydroWorldTest, ParallelForcesGiveTheSameCsvBytesOnOneTwoAndFourThreads) {
+  expectTheSameOnTwoAndFourThreads(crowdRun(1), false);
+}
+
+// The same on the lattice wave path (issue 13, fourth session: its node sums in blocks): the
+// lattices and their scratch are rebuilt per body and substep on whichever thread takes the
+// body, so that nothing of one body's lattice may leak into another's.
+TEST(HydroWorldTest, ParallelLatticeForcesGiveTheSameCsvBytesOnOneTwoAndFourThreads) {
+  const CrowdRun one = crowdRun(1, true);
+  EXPECT_FALSE(one.csv == crowdRun(1, false).csv) << "the scene's lattice setting did not reach the bodies";
+  expectTheSameOnTwoAndFourThreads(one, true);
 }
 
 // Volume of the convex hull of `points` (Bullet's btConvexHullComputer), by the divergence
