@@ -183,6 +183,12 @@ inline double bicubic(const double* grid, int nx, int a, int b, const double wx[
   return v;
 }
 
+// These vectors never cross a function boundary outside this file (internal linkage, inlined):
+// GCC's and clang's note that their return "changes the ABI" without AVX (builds without
+// -march=native, the sanitizer builds) does not apply.
+#if defined(__GNUC__)
+#pragma GCC diagnostic ignored "-Wpsabi"
+#endif
 // Eight doubles, one AVX-512 register where this file is built with -march=native on such a
 // machine (two AVX or four SSE2 registers elsewhere): the GCC and clang vector extension.
 typedef double Lanes8 __attribute__((vector_size(64)));
