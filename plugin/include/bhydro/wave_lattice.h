@@ -84,7 +84,7 @@ class WaveLattice {
   double depth_ = 0.0;          // m, when !deep_
   double rho_g_ = 0.0;          // Pa/m
   std::vector<double> eta_;     // nx * ny, x fastest
-  std::vector<double> wave_pressure_;  // D: nz * ny * nx, z' = -m h at level m
+  std::vector<double> wave_pressure_;  // D, node major: index ((b nx + a) nz + m), z' = -m h at level m
   double stretchedDepth(double z, double eta) const;
   // The pressures at points whose elevations are eta_at (0 above the surface).
   void pressures(const double* x, const double* y, const double* z, std::size_t n, const PressureTerms& terms,
