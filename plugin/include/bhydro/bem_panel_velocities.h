@@ -10,6 +10,7 @@
 
 #include <vector>
 
+#include "bhydro/bem_edge_velocity.h"
 #include "bhydro/bem_solver.h"
 #include "bhydro/quadratic_velocity_model.h"
 
@@ -36,6 +37,9 @@ class PanelGradient {
   Eigen::MatrixXcd velocity(const Eigen::VectorXcd& phi, const Eigen::VectorXcd& vn) const;
   // How many panels fell back to the linear fit (for diagnostics and tests).
   std::size_t linearFitCount() const { return linear_fits_; }
+  // The panels next to sharp convex edges, their singular velocity fit and quadrature points
+  // (bem_edge_velocity.h), on the same welded stencils.
+  const EdgeVelocity& edge() const { return edge_; }
 
  private:
   struct Term {
@@ -46,6 +50,7 @@ class PanelGradient {
   const PanelMesh* panels_;
   std::vector<std::vector<Term>> stencil_;
   std::size_t linear_fits_ = 0;
+  EdgeVelocity edge_;
 };
 
 // The velocities of one frequency's problems on the panels (complex amplitudes, time factor
@@ -53,16 +58,24 @@ class PanelGradient {
 //   radiation[j]   per unit velocity of mode j (j = 0..5, rotations about the reference point),
 //   diffraction[h] per unit wave amplitude, heading index h (disturbance only),
 //   incident[h]    the incident wave's analytic velocity grad phi_I at the centroids.
+// The edge_ members are the same at the quadrature points of the panels next to sharp edges
+// (PanelGradient::edge().points(), E x 3 each; empty without sharp edges): the second-order
+// integrals over those panels use them instead of the centroid values (near_field_drift.cpp).
 struct PanelVelocities {
   double omega = 0.0;
   std::vector<Eigen::MatrixXcd> radiation;
   std::vector<Eigen::MatrixXcd> diffraction;
   std::vector<Eigen::MatrixXcd> incident;
+  std::vector<Eigen::MatrixXcd> edge_radiation;
+  std::vector<Eigen::MatrixXcd> edge_diffraction;
+  std::vector<Eigen::MatrixXcd> edge_incident;
 };
 
 // grad phi_I of the unit-amplitude incident wave at the centroids (deep water):
 // phi_I (i K cos b, i K sin b, K).
 Eigen::MatrixXcd incidentVelocity(const BemSolver& solver, double omega, double heading);
+// The same at any points (deep or finite depth as the solver's options), P x 3.
+Eigen::MatrixXcd incidentVelocityAt(const BemSolver& solver, double omega, double heading, const std::vector<Vec3>& points);
 
 // All velocities of r (radiation, diffraction and incident for each of r's headings).
 PanelVelocities panelVelocities(const BemSolver& solver, const PanelGradient& gradient, const FrequencyResult& r);

@@ -71,7 +71,6 @@ NearFieldDriftTerms NearFieldDrift::drift(const FrequencyResult& r, const PanelV
     throw Error("bem: near-field drift: heading index or velocities out of range");
   const PanelMesh& p = solver_->panels();
   const BemOptions& o = solver_->options();
-  const Eigen::MatrixXd& n6 = solver_->generalisedNormals();
   const double rho = o.density, g = o.gravity, w = r.omega;
   const Vec3 G = o.reference_point;
   const std::size_t n = p.count();
@@ -89,15 +88,31 @@ NearFieldDriftTerms NearFieldDrift::drift(const FrequencyResult& r, const PanelV
   // Quadratic velocity term: -int (-rho/2 |grad Phi|^2) n dS, mean |grad Phi|^2 = |v|^2 / 2.
   // Motion term: the first-order pressure -rho dPhi/dt taken at the displaced hull point,
   // -rho X . grad Phi_t, gives +rho int mean(X . grad Phi_t) n dS; grad Phi_t = -i w v.
-  for (std::size_t i = 0; i < n; ++i) {
-    const Eigen::Vector3cd vi = row3(vel, i);
-    const double a = p.area[i];
-    out.velocity += 0.25 * rho * vi.squaredNorm() * a * n6.row(Eigen::Index(i)).transpose();
-    const Eigen::Vector3cd X = xt + cross(alpha, (p.centroid[i] - G).cast<Complex>());
+  // Each at a point x of weight a (area) and unit normal nn: the centroid rule on the panels,
+  // and on those next to a sharp edge the edge points with the singular velocity fit
+  // (bem_edge_velocity.h; docs/theory-bem.md, sec. 8.2, "Sharp edges").
+  auto addPoint = [&](const Eigen::Vector3cd& vi, const Vec3& x, const Vec3& nn, double a) {
+    Vec6 n6x;
+    n6x << nn, (x - G).cross(nn);
+    out.velocity += 0.25 * rho * vi.squaredNorm() * a * n6x;
+    const Eigen::Vector3cd X = xt + cross(alpha, (x - G).cast<Complex>());
     const Eigen::Vector3cd grad_phit = Complex(0.0, -w) * vi;
     double mean_x_grad = 0.0;
     for (int c = 0; c < 3; ++c) mean_x_grad += 0.5 * (X[c] * std::conj(grad_phit[c])).real();
-    out.motion += rho * mean_x_grad * a * n6.row(Eigen::Index(i)).transpose();
+    out.motion += rho * mean_x_grad * a * n6x;
+  };
+  const EdgeVelocity& edge = gradient_.edge();
+  for (std::size_t i = 0; i < n; ++i)
+    if (!edge.isEdgePanel(i)) addPoint(row3(vel, i), p.centroid[i], p.normal[i], p.area[i]);
+  if (!edge.points().empty()) {
+    if (v.edge_incident.size() <= h || v.edge_diffraction.size() <= h || v.edge_radiation.size() != 6)
+      throw Error("bem: near-field drift: the edge points' velocities are missing");
+    Eigen::MatrixXcd edge_vel = v.edge_incident[h] + v.edge_diffraction[h];
+    for (int j = 0; j < 6; ++j) edge_vel += u[j] * v.edge_radiation[std::size_t(j)];
+    for (std::size_t q = 0; q < edge.points().size(); ++q) {
+      const EdgePoint& e = edge.points()[q];
+      addPoint(row3(edge_vel, q), e.position, e.normal, e.weight);
+    }
   }
   // Waterline term: -1/2 rho g oint mean(zeta_r^2) n dl, zeta = (i w / g) phi at z = 0. The
   // disturbance potential is extrapolated from the centroid of the panel the edge bounds with its

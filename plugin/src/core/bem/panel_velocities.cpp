@@ -111,6 +111,7 @@ PanelGradient::PanelGradient(const PanelMesh& panels, double max_normal_angle) :
       stencil_[i].push_back({j, pinv(0, r) * t1 + pinv(1, r) * t2, (panels.centroid[j] - xi).dot(ni)});
     }
   }
+  edge_ = EdgeVelocity(panels, tri, at_vertex, max_normal_angle);
 }
 
 std::vector<Eigen::MatrixXcd> PanelGradient::velocity(const Eigen::MatrixXcd& phi, const Eigen::MatrixXcd& vn) const {
@@ -133,20 +134,30 @@ Eigen::MatrixXcd PanelGradient::velocity(const Eigen::VectorXcd& phi, const Eige
   return velocity(Eigen::MatrixXcd(phi), Eigen::MatrixXcd(vn)).front();
 }
 
-Eigen::MatrixXcd incidentVelocity(const BemSolver& solver, double omega, double heading) {
-  const Eigen::VectorXcd phi = solver.incidentPotential(omega, heading);
-  const double h = solver.options().depth;
+Eigen::MatrixXcd incidentVelocityAt(const BemSolver& solver, double omega, double heading, const std::vector<Vec3>& points) {
+  const double g = solver.options().gravity, h = solver.options().depth;
   const bool finite = std::isfinite(h);
+  // phi_I = -(i g / w) f(z) e^{i k (x cos b + y sin b)}, f = e^{Kz} in deep water and
+  // cosh k(z + h) / cosh kh in finite depth (BemSolver::incidentPotential);
   // grad phi_I = phi_I (i k cos b, i k sin b, k tanh k(z + h)), k = K = w^2 / g in deep water
   // (tanh -> 1) and k tanh kh = K in finite depth.
-  const double k = finite ? solveDispersion(omega, h, solver.options().gravity) : omega * omega / solver.options().gravity;
-  const Complex ikc(0.0, k * std::cos(heading)), iks(0.0, k * std::sin(heading));
-  Eigen::MatrixXcd v(phi.size(), 3);
-  for (Eigen::Index i = 0; i < phi.size(); ++i) {
-    const double kz = finite ? k * std::tanh(k * (solver.panels().centroid[std::size_t(i)].z() + h)) : k;
-    v.row(i) << phi[i] * ikc, phi[i] * iks, phi[i] * kz;
+  const double k = finite ? solveDispersion(omega, h, g) : omega * omega / g;
+  const double cb = std::cos(heading), sb = std::sin(heading);
+  const Complex ikc(0.0, k * cb), iks(0.0, k * sb);
+  Eigen::MatrixXcd v(Eigen::Index(points.size()), 3);
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Vec3& c = points[i];
+    const double f = finite ? std::exp(k * c.z()) * (1.0 + std::exp(-2.0 * k * (c.z() + h))) / (1.0 + std::exp(-2.0 * k * h))
+                            : std::exp(k * c.z());
+    const Complex phi = Complex(0.0, -g / omega) * f * std::exp(Complex(0.0, k * (c.x() * cb + c.y() * sb)));
+    const double kz = finite ? k * std::tanh(k * (c.z() + h)) : k;
+    v.row(Eigen::Index(i)) << phi * ikc, phi * iks, phi * kz;
   }
   return v;
+}
+
+Eigen::MatrixXcd incidentVelocity(const BemSolver& solver, double omega, double heading) {
+  return incidentVelocityAt(solver, omega, heading, solver.panels().centroid);
 }
 
 PanelVelocities panelVelocities(const BemSolver& solver, const PanelGradient& gradient, const FrequencyResult& r) {
@@ -162,6 +173,14 @@ PanelVelocities panelVelocities(const BemSolver& solver, const PanelGradient& gr
     out.incident.push_back(incidentVelocity(solver, r.omega, r.headings[h]));
   }
   if (nh > 0) out.diffraction = gradient.velocity(r.diffraction_potential, vn);
+  const EdgeVelocity& edge = gradient.edge();
+  if (!edge.points().empty()) {
+    out.edge_radiation = edge.velocity(r.radiation_potential, n6);
+    if (nh > 0) out.edge_diffraction = edge.velocity(r.diffraction_potential, vn);
+    std::vector<Vec3> at;
+    for (const EdgePoint& q : edge.points()) at.push_back(q.position);
+    for (std::size_t h = 0; h < nh; ++h) out.edge_incident.push_back(incidentVelocityAt(solver, r.omega, r.headings[h], at));
+  }
   return out;
 }
 
