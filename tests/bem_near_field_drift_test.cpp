@@ -165,16 +165,19 @@ TEST(bemNearFieldDrift, DatabaseHasAllComponents) {
   EXPECT_NEAR(db.drift_near_field[1][0][1], db.drift_near_field[0][0][0], 0.02 * db.drift_near_field[0][0][0]);
 }
 
-// The floating seed cylinder 1 (the moving-body scene test's spring and damping) at kR 1 and
-// 1.25: grading the panels towards the bilge converges the near field on the far field
-// (docs/theory-bem.md, sec. 8.2, the grading table). Measured: 21.5 % and 10.4 % on the seed's
-// 5 uniform rows, 8.8 % and 5.1 % on 10 rows graded (1248 triangles); the middle field within
-// 0.2 % of the far field on both.
+// The floating seed cylinder 1 (the moving-body scene test's spring and damping) on meshes
+// graded towards the bilge, where the velocity is singular: with the edge panels' singular fit
+// and quadrature (bem_edge_velocity.h; docs/theory-bem.md, sec. 8.2, "Sharp edges") the near
+// field converges on the far field. Measured near - far (the centroid rule before, in brackets):
+// 16 rows (2016 triangles) +1.2 % at kR 0.6 (+28 %) and +0.5 % at kR 1.25 (+3.1 %); 5 rows
+// (608 triangles) +28.9 % at kR 0.6 (+75 %). kR 0.6 is on the upper flank of the pitch resonance,
+// where the drift is the small difference of terms up to 7 times larger (waterline 3.4, rotation
+// -1.6 rho g A^2 R for 0.51). The middle field within 0.05 % of the far field on both.
 TEST(bemNearFieldDrift, GradingTowardsTheBilgeConvergesTheFloatingCylinder) {
-  auto differences = [](int rows, double grading) {
+  auto differences = [](int rows, std::vector<double> kr) {
     CylinderSpec s;
     s.side_submerged = s.bottom_rings = rows;
-    s.grading = grading;
+    s.grading = 1.0;
     s.side_above = 2;
     s.deck_rings = 3;
     const TriangleMesh mesh = makeVerticalCylinder(s);
@@ -183,7 +186,7 @@ TEST(bemNearFieldDrift, GradingTowardsTheBilgeConvergesTheFloatingCylinder) {
     const double mass = kDefaultDensity * h.volume, i55 = mass * 0.742 * 0.742, spring = 100.0;
     bem::BemOptions o;
     o.reference_point = cg;
-    o.omega = {std::sqrt(kDefaultGravity * 1.0), std::sqrt(kDefaultGravity * 1.25)};
+    for (double k : kr) o.omega.push_back(std::sqrt(kDefaultGravity * k));
     o.heading = {0.0};
     o.compute_limits = false;
     o.middle_field = true;
@@ -193,21 +196,18 @@ TEST(bemNearFieldDrift, GradingTowardsTheBilgeConvergesTheFloatingCylinder) {
     o.extra_damping = Mat6(test::floatingBodyDamping(spring, mass, i55, h.stiffness(2, 2), h.stiffness(4, 4)).asDiagonal());
     const HydroDatabase db = bem::solveHydroDatabase(mesh, o);
     std::vector<double> out;
-    for (std::size_t j = 0; j < 2; ++j) {
+    for (std::size_t j = 0; j < kr.size(); ++j) {
       const double far = db.drift_far_field[0][j][0];
       const double near_diff = (db.drift_near_field[0][j][0] - far) / far;
       const double middle_diff = (db.drift_middle_field[0][j][0] - far) / far;
-      std::cout << rows << " rows, grading " << grading << ", kR " << (j ? 1.25 : 1.0) << ": near - far "
-                << 100 * near_diff << " %, middle - far " << 100 * middle_diff << " %\n";
+      std::cout << rows << " rows graded, kR " << kr[j] << ": near - far " << 100 * near_diff << " %, middle - far "
+                << 100 * middle_diff << " %\n";
       EXPECT_LT(std::abs(middle_diff), 0.005);
       out.push_back(near_diff);
     }
     return out;
   };
-  const std::vector<double> seed = differences(5, 0.0), graded = differences(10, 1.0);
-  for (std::size_t j = 0; j < 2; ++j) {
-    EXPECT_GT(seed[j], 0.08) << "the seed mesh's near field is well above the far field";
-    EXPECT_LT(std::abs(graded[j]), 0.10);
-    EXPECT_LT(std::abs(graded[j]), 0.6 * std::abs(seed[j])) << "grading and doubling the rows";
-  }
+  const std::vector<double> fine = differences(16, {0.6, 1.25}), coarse = differences(5, {0.6});
+  for (double d : fine) EXPECT_LT(std::abs(d), 0.03) << "issue 12: near within 3 % of far";
+  EXPECT_LT(std::abs(fine[0]), 0.2 * std::abs(coarse[0])) << "converging with the mesh";
 }

@@ -22,6 +22,8 @@ inline bem::NearFieldDriftTerms disturbanceDriftTerms(const bem::NearFieldDrift&
   bem::PanelVelocities incident_velocities = v;
   for (auto& m : incident_velocities.diffraction) m.setZero();
   for (auto& m : incident_velocities.radiation) m.setZero();
+  for (auto& m : incident_velocities.edge_diffraction) m.setZero();
+  for (auto& m : incident_velocities.edge_radiation) m.setZero();
   const bem::NearFieldDriftTerms incident = nf.drift(incident_only, incident_velocities, heading, xi, CVec6::Zero());
   bem::NearFieldDriftTerms out;
   out.waterline = all.waterline - incident.waterline;

@@ -17,9 +17,10 @@
 // a vertex with panel i), so that the velocity anywhere on the panel is
 //   v(r) = V_i n_i + g_t t + (lambda c1 r^(lambda - 1) + c2) m
 // (t along the edge, m across it in the panel's plane, away from it). The panel's integrals are
-// taken with points along m on the midlines of the level sets r = const, at the nodes of a Gauss
-// rule in u = r^(1/3) (r = u^3 makes r^(-2/3) dr = 3 du smooth), exact for
-// r^(2 lambda - 2), r^(lambda - 1) and 1 times the triangle's piecewise-linear width.
+// taken with points along m on the midlines of the level sets r = const, at the nodes of a
+// 3-point Gauss rule in u = r^(1/3) (r = u^3 makes r^(-2/3) dr = 3 du smooth) on each piece of
+// the triangle between its vertex values of r, exact for r^(-2/3), r^(-1/3) and 1 times the
+// triangle's piecewise-linear width (so for |a r^(-1/3) + b|^2 at a right-angled edge).
 #pragma once
 
 #include <array>

@@ -25,10 +25,12 @@ double distanceFromSegment(const Vec3& x, const Vec3& a, const Vec3& b) {
   return (x - a - s * ab).norm();
 }
 
-// 4-point Gauss-Legendre rule on [-1, 1] (A&S 25.4.30): exact to degree 7 in u = r^(1/3), which
-// covers r^(-2/3), r^(-1/3) and 1 times a width linear in r (degrees 3, 4, 5 in u).
-constexpr double kGaussNode[4] = {-0.8611363115940526, -0.3399810435848563, 0.3399810435848563, 0.8611363115940526};
-constexpr double kGaussWeight[4] = {0.3478548451374538, 0.6521451548625461, 0.6521451548625461, 0.3478548451374538};
+// 3-point Gauss-Legendre rule on [-1, 1] (A&S 25.4.30): exact to degree 5 in u = r^(1/3), which
+// covers r^(-2/3), r^(-1/3) and 1 times a width linear in r (degrees 3, 4 and 5 in u), i.e.
+// |a r^(-1/3) + b|^2 over the panel.
+constexpr int kGaussPoints = 3;
+constexpr double kGaussNode[kGaussPoints] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+constexpr double kGaussWeight[kGaussPoints] = {0.5555555555555556, 0.8888888888888888, 0.5555555555555556};
 
 }  // namespace
 
@@ -185,7 +187,7 @@ EdgeVelocity::EdgeVelocity(const PanelMesh& panels, const std::vector<std::array
       const double ra = piece[pc], rb = piece[pc + 1];
       if (!(rb - ra > 1e-12 * panels.size[i])) continue;
       const double ua = std::cbrt(ra), ub = std::cbrt(rb);
-      for (int g = 0; g < 4; ++g) {
+      for (int g = 0; g < kGaussPoints; ++g) {
         const double u = 0.5 * (ua + ub) + 0.5 * (ub - ua) * kGaussNode[g];
         const double r = u * u * u;
         const Vec3 p02 = along(v[0], v[2], r);

@@ -1110,10 +1110,22 @@ HydroDatabase detail::solveHydroDatabase(const TriangleMesh& hull, const BemOpti
   if (velocities) {
     gradient = std::make_unique<PanelGradient>(solver.panels());
     *velocities = PanelVelocityTable{};
+    // Rows: the panels, then the quadrature points of the panels next to sharp edges
+    // (bem_edge_velocity.h), which carry those panels' second-order integrals: such a panel's
+    // own row keeps its centroid velocity (the waterline extrapolates from it) with weight 0,
+    // its points its potential (the first-order force sums to the panel's). The same
+    // quadrature as the near-field drift's (near_field_drift.cpp), so that the time domain
+    // follows it.
+    const EdgeVelocity& edge = gradient->edge();
     for (std::size_t i = 0; i < solver.panels().count(); ++i) {
       velocities->centroid.push_back(solver.panels().centroid[i] - o.reference_point);
       velocities->normal.push_back(solver.panels().normal[i]);
-      velocities->area.push_back(solver.panels().area[i]);
+      velocities->area.push_back(edge.isEdgePanel(i) ? 0.0 : solver.panels().area[i]);
+    }
+    for (const EdgePoint& q : edge.points()) {
+      velocities->centroid.push_back(q.position - o.reference_point);
+      velocities->normal.push_back(q.normal);
+      velocities->area.push_back(q.weight);
     }
     velocities->omega = o.omega;
     velocities->heading = o.heading;
@@ -1210,12 +1222,25 @@ HydroDatabase detail::solveHydroDatabase(const TriangleMesh& hull, const BemOpti
     }
     if (velocities) {
       PanelVelocities v = panelVelocities(solver, *gradient, r);
-      velocities->diffraction[w] = std::move(v.diffraction);
-      velocities->radiation[w] = std::move(v.radiation);
+      const std::vector<EdgePoint>& points = gradient->edge().points();
+      const Eigen::Index np = Eigen::Index(solver.panels().count()), ne = Eigen::Index(points.size());
+      // The panels' rows stacked over the edge points' (the table's row order above).
+      auto stacked = [&](const Eigen::MatrixXcd& panel_rows, const Eigen::MatrixXcd* point_rows) {
+        Eigen::MatrixXcd m(np + ne, panel_rows.cols());
+        m.topRows(np) = panel_rows;
+        for (Eigen::Index q = 0; q < ne; ++q)
+          m.row(np + q) = point_rows ? point_rows->row(q) : panel_rows.row(Eigen::Index(points[std::size_t(q)].panel));
+        return m;
+      };
+      for (std::size_t h = 0; h < nh; ++h)
+        velocities->diffraction[w].push_back(stacked(v.diffraction[h], ne ? &v.edge_diffraction[h] : nullptr));
+      for (int j = 0; j < 6; ++j)
+        velocities->radiation[w].push_back(stacked(v.radiation[std::size_t(j)], ne ? &v.edge_radiation[std::size_t(j)] : nullptr));
       std::vector<Eigen::VectorXcd> phi_d;
-      for (std::size_t h = 0; h < nh; ++h) phi_d.push_back(r.diffraction_potential.col(Eigen::Index(h)));
+      for (std::size_t h = 0; h < nh; ++h)
+        phi_d.push_back(stacked(r.diffraction_potential.col(Eigen::Index(h)), nullptr).col(0));
       velocities->diffraction_potential[w] = std::move(phi_d);
-      velocities->radiation_potential[w] = r.radiation_potential;
+      velocities->radiation_potential[w] = stacked(r.radiation_potential, nullptr);
     }
     std::ostringstream what;
     what << "w = " << o.omega[w] << " rad/s";
