@@ -197,9 +197,11 @@ bool DatabaseCache::remove(const std::string& key) const {
 namespace {
 
 // v2: the panel potentials and the waterline edges too (the waterline term of
-// QuadraticVelocityModel); a v1 file is stale and solved again.
-constexpr char kVelocityMagic[] = "bhydro panel velocities v2\n";
+// QuadraticVelocityModel); v3: the rows of the edge points after the panels' (bem_edge_velocity.h,
+// same layout); a v1 or v2 file is stale and solved again.
+constexpr char kVelocityMagic[] = "bhydro panel velocities v3\n";
 constexpr char kVelocityMagicV1[] = "bhydro panel velocities v1\n";
+constexpr char kVelocityMagicV2[] = "bhydro panel velocities v2\n";
 
 // Raw little-endian doubles and 64-bit sizes (the hosts we build on are little-endian; the
 // static_assert below refuses a build where the bytes would mean something else).
@@ -276,7 +278,8 @@ std::optional<PanelVelocityTable> DatabaseCache::loadPanelVelocities(const std::
   std::ifstream in(p, std::ios::binary);
   std::string magic(sizeof(kVelocityMagic) - 1, '\0');
   in.read(magic.data(), std::streamsize(magic.size()));
-  if (in && magic == kVelocityMagicV1) return std::nullopt;  // no potentials: solved again
+  // v1 (no potentials) and v2 (no edge points): solved again.
+  if (in && (magic == kVelocityMagicV1 || magic == kVelocityMagicV2)) return std::nullopt;
   if (!in || magic != kVelocityMagic) throw Error("database cache: '" + p + "' is not a panel velocity table");
   VelocityReader r(in, p);
   PanelVelocityTable t;
