@@ -25,8 +25,9 @@ Vec3c cross(const Vec3c& a, const Vec3c& b) {  // not Eigen's, which conjugates 
 // mean drift becomes one column of a matrix product over pairs of frequencies.
 struct DifferenceQtfBuilder::FirstOrder {
   // Rows [velocity; displacement; velocity rate; relative_zeta] (`left`) and [velocity; velocity
-  // rate; displacement; relative_zeta] (`right`): 3N + 3N + 3N + 3E entries, the panel rows
-  // component-major (x of every panel, then y, then z), E the waterline edges (3 Simpson points
+  // rate; displacement; relative_zeta] (`right`): 3N + 3N + 3N + 3E entries, the surface rows
+  // component-major (x of every row, then y, then z; N rows: the panels, then the edge points of
+  // the panels next to sharp edges, bem_edge_velocity.h), E the waterline edges (3 Simpson points
   // each). velocity grad Phi (incident + disturbance), displacement X = xi_t + alpha x (c - G),
   // velocity rate grad dPhi/dt = -i w grad Phi, relative_zeta the relative wave elevation.
   Eigen::VectorXcd left, right;
@@ -44,10 +45,22 @@ DifferenceQtfBuilder::DifferenceQtfBuilder(const BemSolver& solver, const std::v
       first_(omega.size(), std::vector<FirstOrder>(headings.size())) {
   const BemOptions& o = solver.options();
   const PanelMesh& p = solver.panels();
-  const Eigen::Index n = Eigen::Index(p.count()), ne = Eigen::Index(3 * waterline_.size());
+  // Surface rows: the panels (centroid rule; weight 0 on the panels next to sharp edges), then
+  // the edge points that carry those (bem_edge_velocity.h), as NearFieldDrift integrates.
+  const EdgeVelocity& edge = near_field_->gradient().edge();
+  const Eigen::Index n = Eigen::Index(p.count() + edge.points().size()), ne = Eigen::Index(3 * waterline_.size());
   const double rho = o.density, g = o.gravity;
   const Vec3 G = o.reference_point;
-  const Eigen::MatrixXd& n6 = solver.generalisedNormals();
+  Eigen::MatrixXd n6(n, 6);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const bool panel = i < Eigen::Index(p.count());
+    const EdgePoint* q = panel ? nullptr : &edge.points()[std::size_t(i) - p.count()];
+    const Vec3& nn = panel ? p.normal[std::size_t(i)] : q->normal;
+    const Vec3& x = panel ? p.centroid[std::size_t(i)] : q->position;
+    const double a = panel ? (edge.isEdgePanel(std::size_t(i)) ? 0.0 : p.area[std::size_t(i)]) : q->weight;
+    n6.row(i) << nn.transpose(), (x - G).cross(nn).transpose();
+    n6.row(i) *= a;
+  }
   // Weights of the stacked rows (FirstOrder) for each of the 6 force and moment components:
   // T_ij = sum_rows weight * left_i * conj(right_j), which is
   //   velocity   (rho / 2) |grad Phi|^2  -> rho/4 a_p n6_p v_i . conj(v_j),
@@ -56,7 +69,7 @@ DifferenceQtfBuilder::DifferenceQtfBuilder(const BemSolver& solver, const std::v
   // (3 Simpson points per edge, exact for the products of the linear zeta_r).
   weight_.setZero(9 * n + ne, 6);
   for (Eigen::Index i = 0; i < n; ++i) {
-    const Eigen::RowVectorXd w = 0.25 * rho * p.area[std::size_t(i)] * n6.row(i);
+    const Eigen::RowVectorXd w = 0.25 * rho * n6.row(i);
     for (Eigen::Index block = 0; block < 9; ++block) weight_.row(block * n + i) = w;
   }
   for (std::size_t e = 0; e < waterline_.size(); ++e) {
@@ -87,7 +100,8 @@ void DifferenceQtfBuilder::add(std::size_t w, const FrequencyResult& r, const Pa
                                const std::vector<CVec6>& motions) {
   const BemOptions& o = solver_->options();
   const PanelMesh& p = solver_->panels();
-  const std::size_t nh = headings_.size(), n = p.count();
+  const EdgeVelocity& edge = near_field_->gradient().edge();
+  const std::size_t nh = headings_.size(), np = p.count(), n = np + edge.points().size();
   if (w >= omega_.size() || r.headings.size() != nh || motions.size() != nh)
     throw Error("bem QTF: frequency " + std::to_string(w) + " of " + std::to_string(omega_.size()) +
                 " with one motion vector per heading (" + std::to_string(nh) + ") is needed");
@@ -102,11 +116,22 @@ void DifferenceQtfBuilder::add(std::size_t w, const FrequencyResult& r, const Pa
     FirstOrder& f = first_[w][h];
     Eigen::MatrixXcd vel_dist = v.diffraction[h];
     for (int j = 0; j < 6; ++j) vel_dist += u[j] * v.radiation[std::size_t(j)];
-    const Eigen::MatrixXcd velocity = v.incident[h] + vel_dist;
+    // The surface rows' velocities: the panels', then the edge points' (the constructor's rows).
+    Eigen::MatrixXcd velocity(N, 3);
+    velocity.topRows(Eigen::Index(np)) = v.incident[h] + vel_dist;
+    if (n > np) {
+      if (v.edge_incident.size() <= h || v.edge_diffraction.size() <= h || v.edge_radiation.size() != 6)
+        throw Error("bem QTF: the edge points' velocities are missing");
+      Eigen::MatrixXcd at_points = v.edge_incident[h] + v.edge_diffraction[h];
+      for (int j = 0; j < 6; ++j) at_points += u[j] * v.edge_radiation[std::size_t(j)];
+      velocity.bottomRows(Eigen::Index(n - np)) = at_points;
+    }
     f.alpha = xi.tail<3>();
     Eigen::MatrixXcd displacement(N, 3);
-    for (std::size_t i = 0; i < n; ++i)
-      displacement.row(Eigen::Index(i)) = (xi.head<3>() + cross(f.alpha, (p.centroid[i] - G).cast<Complex>())).transpose();
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3& x = i < np ? p.centroid[i] : edge.points()[i - np].position;
+      displacement.row(Eigen::Index(i)) = (xi.head<3>() + cross(f.alpha, (x - G).cast<Complex>())).transpose();
+    }
     const CVec6 F1 = Z * xi;
     f.force = F1.head<3>();
     f.moment = F1.tail<3>();
