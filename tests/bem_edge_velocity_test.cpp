@@ -82,7 +82,7 @@ TEST(bemEdgeVelocity, PointsCoverTheEdgePanels) {
 // The integral of |grad phi|^2 ~ r^(-2/3) over the first panel row on both faces of the edge:
 // exactly (L') (4/9) 3 (h_side^(1/3) + h_bottom^(1/3)) for the strip of length L' and row heights
 // h. The edge points rebuild the corner flow exactly (its r^(2/3) is in their basis); the
-// centroid rule with the polynomial fit misses a fixed part of it (measured: 0.80 of it here,
+// centroid rule with the polynomial fit misses a fixed part of it (measured: 0.525 of it here,
 // and the same fraction on any mesh, the rows' contribution scaling as h^(1/3)).
 TEST(bemEdgeVelocity, CornerFlowQuadraticPressureIsExact) {
   const PanelMesh p = PanelMesh::fromTriangles(immersedMesh(makeBox(kLength, kBeam, kDraft, 0.5, kNx, kNy, kNz)));
@@ -111,5 +111,5 @@ TEST(bemEdgeVelocity, CornerFlowQuadraticPressureIsExact) {
             << centroid_rule << "; worst point velocity error " << worst_point << "\n";
   EXPECT_LT(worst_point, 1e-8);
   EXPECT_NEAR(edge_rule, exact, 1e-8 * exact);
-  EXPECT_LT(centroid_rule, 0.9 * exact) << "the centroid rule under-integrates the singularity";
+  EXPECT_LT(centroid_rule, 0.6 * exact) << "the centroid rule under-integrates the singularity";
 }
