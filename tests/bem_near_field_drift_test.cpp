@@ -83,12 +83,13 @@ TEST(bemNearFieldDrift, HemisphereMatchesFarField) {
 }
 
 // The seed paper's cylinder 1 (R = T = 1, G at z = -0.515, gyration 0.74) on a fine mesh (48 x
-// 12 side, 8 bottom rings: 1872 panels). Measured difference, fixed: 13, 5.1, 2.6, 1.1 % at
-// kR 0.5, 1, 1.5, 2; with 64 x 16 side and 12 rings (3520 panels): 11.6, 4.5, 2.2, 1.0 %. The velocity is
-// singular at the bilge (phi ~ r^(2/3) at a right-angled edge), so the quadratic velocity term
-// converges only as h^(1/3) there with constant panels; the 2 % of the issue is reached from
-// kR = 1.5 up. Freely floating: 190, 18, 4.4, 1.4 % (at kR 0.5 the drift is 0.037 rho g R, a
-// twentieth of the fixed body's, and the error is that of the fixed body's bilge term).
+// 12 side, 8 bottom rings, uniform: 1872 panels). Measured difference, fixed, with the edge
+// points (bem_edge_velocity.h): 11.8, 4.8, 2.8, 1.3 % at kR 0.5, 1, 1.5, 2 (the centroid rule
+// before them: 13, 5.1, 2.6, 1.1 %); freely floating 3.7 and 1.6 % at kR 1.5 and 2 (4.4, 1.4).
+// On uniform rows the edge points change little (docs/theory-bem.md, sec. 8.2: the second and
+// third rows and the potentials carry the error there); graded towards the bilge (48 around, 12
+// rows) the fixed body at kR 0.5 is 7.0 % off. Issue 12's 3 % at kR 0.5 is not met: this test
+// holds kR 1.5 and 2.
 TEST(bemNearFieldDrift, CylinderMatchesFarField) {
   CylinderSpec spec;
   spec.circumferential = envInt("BHYDRO_NC", 48);
