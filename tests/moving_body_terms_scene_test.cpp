@@ -50,6 +50,16 @@ struct Drift {
 
 double kOfOmega(double w) { return w * w / kDefaultGravity; }
 
+// The scene's "cylinder" generator object of a spec (the same mesh as makeVerticalCylinder).
+std::string cylinderGenerator(const CylinderSpec& c) {
+  std::ostringstream s;
+  s << R"({"generator": "cylinder", "radius": )" << c.radius << R"(, "draft": )" << c.draft << R"(, "freeboard": )"
+    << c.freeboard << R"(, "circumferential": )" << c.circumferential << R"(, "side_submerged": )" << c.side_submerged
+    << R"(, "side_above": )" << c.side_above << R"(, "bottom_rings": )" << c.bottom_rings << R"(, "deck_rings": )"
+    << c.deck_rings << R"(, "grading": )" << c.grading << "}";
+  return s.str();
+}
+
 // The drift of each kR with "complete" and the frequency-domain far and near fields at the same
 // motions, per rho g A^2 R.
 std::vector<Drift> completeDrift(const FloatingCase& k) {
@@ -153,43 +163,54 @@ TEST(MovingBodyTermsSceneTest, FloatingHemisphereDriftIsTheFarFieldAtTheSameMoti
   }
 }
 
-// Seed cylinder 2 (R = 4, T = 7.9, KG 3.6, gyration 4; 360 panels), on a soft surge spring of the
-// same natural frequency as cylinder 1's (0.14 rad/s: 12 kN/m for its 400 t; the paper leaves it
-// free in surge, a drift the test would have to follow). Measured with dU/dt by the three-point
-// difference (body_acceleration.h): kR 0.6: 0.1405 against 0.1241 far (13 %) and 0.1410 near
-// (0.3 %); kR 1: 0.2401 against 0.2337 (3 %) and 0.2399 (0.1 %). The time domain is the near
-// field at the same motions; at kR 0.6 this mesh's near field is itself 14 % above its far field
-// (with the two-point dU/dt, half a substep late, the time domain was 0.134: 8 % from the far
-// field by a cancellation). Issue 12's 10 % against the far field is not met at kR 0.6: held at
-// 15 % so that a regression shows; 10 % at kR 1.
+// Seed cylinder 2 (R = 4, T = 7.9, KG 3.6, gyration 4; the seed's 24 around, 10 side rows and 5
+// keel rings, graded towards the bilge: 720 triangles), on a soft surge spring of the same
+// natural frequency as cylinder 1's (0.14 rad/s: 12 kN/m for its 400 t; the paper leaves it free
+// in surge, a drift the test would have to follow). With the edge points (bem_edge_velocity.h) on
+// the graded mesh, measured: kR 0.6: 0.1317 against 0.1248 far (5.5 %) and 0.1303 near (1.1 %);
+// kR 1: 0.2437 against 0.2329 (4.6 %) and 0.2380 (2.4 %). Issue 12's 10 % against the far field
+// holds at both (on the seed's uniform mesh with the centroid rule kR 0.6 was 13 %).
 TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions) {
-  for (const Drift& d : completeDrift({"cylinder2", R"({"generator": "seed_cylinder_2"})", makeSeedCylinder2(),
+  CylinderSpec graded;
+  graded.radius = 4.0;
+  graded.draft = 7.9;
+  graded.freeboard = 2.0;
+  graded.circumferential = 24;
+  graded.side_submerged = 10;
+  graded.bottom_rings = 5;
+  graded.side_above = 2;
+  graded.deck_rings = 3;
+  graded.grading = 1.0;
+  for (const Drift& d : completeDrift({"cylinder2", cylinderGenerator(graded), makeVerticalCylinder(graded),
                                        Vec3(0, 0, -7.9 + 3.6), 4.0, 4.0, 12000.0, {0.6, 1.0}})) {
     EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
-    EXPECT_NEAR(d.time_domain, d.far, (d.kr < 0.8 ? 0.15 : 0.10) * std::abs(d.far)) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far)) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.near, 0.05 * std::abs(d.near)) << "kR " << d.kr;
   }
 }
 
-// Seed cylinder 1 (R = T = 1, 320 panels, surge spring 0.1 kN/m), where "total" gave twice the
-// frequency-domain drift at kR = 1.25. The time domain is the near field at the same motions
-// (it integrates the same second-order pressure on the same panels): 2 % at kR = 1.25. The far
-// field is 10 % below the near field there on this mesh: the near field (and so the time
-// domain) under-integrates |grad phi|^2 ~ r^(-2/3) at the sharp bilge and converges only as
-// h^(1/3) (docs/theory-bem.md, sec. 8.2; a graded mesh of the same size moves it by 1 %).
-// Issue 12's 10 % against the far field is therefore not met at kR = 1.25 on this mesh: 15.4 %
-// measured with the three-point dU/dt (0.4037 against 0.3497; near field 0.3877, 4 %; with the
-// two-point one 0.396, 13 %), held at 18 % so that a regression shows (a graded 2016-panel mesh
-// brings the near field within 3 % of the far field there: docs/theory-bem.md sec. 8.2).
-// kR = 0.2 (drift 0.01, 2 % of that at kR = 1.25; A = 0.16 m on a 1 m draft): 0.0096 against
-// 0.0107 far (10 %) and 0.0101 near (5.5 %), held at 18 % and 10 % (a run of 150 periods gives
-// 0.0096: the short window's residue of the slow transient).
-TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder1DriftIsTheNearFieldAtTheSameMotions) {
-  for (const Drift& d : completeDrift({"cylinder1", R"({"generator": "seed_cylinder_1"})", makeSeedCylinder1(),
+// Seed cylinder 1 (R = T = 1, surge spring 0.1 kN/m), where "total" gave twice the
+// frequency-domain drift at kR = 1.25, on the seed's panel count (32 around, 5 side rows and 5
+// keel rings: 608 triangles) graded towards the bilge (`grading` 1), whose singular velocity the
+// near field and the time domain integrate with the edge points (bem_edge_velocity.h;
+// docs/theory-bem.md, sec. 8.2, "Sharp edges"). The time domain is the near field at the same
+// motions (the same second-order pressure at the same points). Measured: kR 0.2: 0.01015 against
+// 0.01071 far (5.3 %) and 0.01073 near (5.4 %; A = 0.16 m on a 1 m draft, the short window's
+// residue of the slow transient); kR 1.25: 0.3918 against 0.3487 far (12.3 %) and 0.3737 near
+// (4.8 %). The near field of this 608-triangle mesh is itself 7 % above the far field at kR 1.25
+// (docs/theory-bem.md, sec. 8.2: 16 graded rows bring it within 0.5 %, too many panels for this
+// test), so issue 12's 10 % is met at kR 0.2 and held at 14 % at kR 1.25 (15.4 % on the seed's
+// uniform mesh with the centroid rule, held at 18 % then).
+TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder1DriftIsTheFarFieldAtTheSameMotions) {
+  CylinderSpec graded;
+  graded.grading = 1.0;
+  graded.side_above = 2;
+  graded.deck_rings = 3;
+  for (const Drift& d : completeDrift({"cylinder1", cylinderGenerator(graded), makeVerticalCylinder(graded),
                                        Vec3(0, 0, -1.0 + 0.485), 1.0, 0.742, 100.0, {0.2, 1.25}})) {
     EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.near, (d.kr < 0.5 ? 0.10 : 0.05) * std::abs(d.near)) << "kR " << d.kr;
-    EXPECT_NEAR(d.time_domain, d.far, 0.18 * std::abs(d.far)) << "kR " << d.kr;
+    EXPECT_NEAR(d.time_domain, d.far, (d.kr < 0.5 ? 0.10 : 0.14) * std::abs(d.far)) << "kR " << d.kr;
   }
 }
 
