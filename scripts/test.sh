@@ -2,22 +2,22 @@
 # The README's second command (and CI's, .ci/run): install what is missing, then three stages
 # (docs/development.md), each printed with its wall and CPU time, and a final summary line:
 #   release  GCC 12 Release build in build/ and the whole test suite
-#   asan     clang 14 build with ASan + UBSan (and libFuzzer coverage) in build-asan/: the second
-#            compiler and the sanitizers in one build; under it the tests of BHYDRO_ASAN_TESTS
-#            (LeakSanitizer suppressions: tests/lsan.supp)
+#   asan     clang 14 -O2 build with ASan + UBSan (and libFuzzer coverage) in build-asan/: the
+#            second compiler and the sanitizers in one build; under it the tests of
+#            BHYDRO_ASAN_TESTS (LeakSanitizer suppressions: tests/lsan.supp)
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
-#            each on their seed corpus fuzz/corpus/NAME/
-# Environment: BHYDRO_STAGES (default "release": "release asan fuzz" becomes the default once one
-# cold run of all three is measured green inside the 60 min goal, docs/development.md),
-# BHYDRO_ASAN_TESTS ("reduced", the default: the test programs of asan_programs below, which
-# reach the project's own memory handling; "all": the whole suite), BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of
-# the whole suite left to the release stage, default none), BHYDRO_FUZZ_SECONDS (default 60),
-# BHYDRO_JOBS (default nproc).
+#            each on their seed corpus fuzz/corpus/NAME/, BHYDRO_JOBS at a time
+# Environment: BHYDRO_STAGES (default "release asan fuzz", all three: measured cold inside the
+# 60 min goal on 2 cores, docs/development.md "Measured"; "release" alone for a quick run),
+# BHYDRO_ASAN_TESTS ("all", the default: the whole suite under the sanitizers; "reduced": the
+# test programs of asan_programs below, which reach the project's own memory handling),
+# BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of the whole suite left to the
+# release stage, default none), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-stages="${BHYDRO_STAGES:-release}"
+stages="${BHYDRO_STAGES:-release asan fuzz}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
-asan_tests="${BHYDRO_ASAN_TESTS:-reduced}"
+asan_tests="${BHYDRO_ASAN_TESTS:-all}"
 asan_exclude="${BHYDRO_ASAN_EXCLUDE:-}"
 jobs="${BHYDRO_JOBS:-$(nproc)}"
 summary=()
@@ -67,11 +67,14 @@ asan_programs=(mesh_test hostile_input_test hostile_cli_test fuzz_regression_tes
 asan_suites='^(MeshTest|HostileInputTest|HostileCliTest|FuzzRegressionTest|IsolatedReadTest|DatabaseBemio|DatabaseJson|NemohImport|WamitImport|CapytaineImport|bemSolver|FloodingTest|FloodingValidateTest|WettedSurfaceTest|HydrostaticsTest)\.|^PackageConsumer$'
 
 asan_stage() {
-  banner "asan: clang -O1 build with -fsanitize=address,undefined (+ fuzzer coverage) in build-asan/, then the ${asan_tests} test set under the sanitizers"
+  banner "asan: clang -O2 build with -fsanitize=address,undefined (+ fuzzer coverage) in build-asan/, then the ${asan_tests} test set under the sanitizers"
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
         -DCMAKE_CXX_COMPILER=clang++ -DBHYDRO_FUZZ=ON -DBHYDRO_BUILD_BENCH=OFF -DBHYDRO_BUILD_PYTHON=OFF \
-        "-DCMAKE_CXX_FLAGS_RELEASE=-O1 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O1 -DNDEBUG" >/dev/null || return 1
-  # Each test gets UBSAN_OPTIONS/ASAN_OPTIONS/LSAN_OPTIONS from tests/CMakeLists.txt.
+        "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null || return 1
+  # -O2, not the usual -O1 for sanitizers: the stage is bound by the panel solver's dense Eigen
+  # algebra, which -O1 leaves unvectorised and un-inlined (docs/development.md, "Measured, fifth
+  # session": the suite's CPU at -O1 and -O2). The sanitizers' reports are the same at both.
+  # Each test gets its sanitizer options built in (tests/sanitizer_default_options.cpp).
   if [ "$asan_tests" = all ]; then
     cmake --build "$root/build-asan" -j"$jobs" || return 1
     local exclude=(); [ -n "$asan_exclude" ] && exclude=(-E "$asan_exclude")

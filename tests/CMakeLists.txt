@@ -75,4 +75,9 @@ add_test(NAME PackageConsumer COMMAND ${CMAKE_COMMAND}
          -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer -DBINARY=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
          -DPACKAGE_DIR=${PROJECT_BINARY_DIR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
          "-DSANITIZE_FLAGS=${BHYDRO_SANITIZE_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
-set_tests_properties(PackageConsumer PROPERTIES TIMEOUT ${BHYDRO_TEST_TIMEOUT} ENVIRONMENT "${BHYDRO_SANITIZER_ENV}")
+set_tests_properties(PackageConsumer PROPERTIES TIMEOUT ${BHYDRO_TEST_TIMEOUT} ENVIRONMENT "${BHYDRO_SANITIZER_ENV}"
+                     COST 60)
+
+# The longest tests first under ctest -j (ctest_costs.cmake), read after the discovered tests'
+# lists (appended last to TEST_INCLUDE_FILES, after every gtest_discover_tests above).
+set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_SOURCE_DIR}/ctest_costs.cmake)
