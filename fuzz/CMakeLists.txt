@@ -9,7 +9,7 @@
 # (about 170 translation units), and the fuzzer's coverage map holds the readers' code only.
 # fuzz_scene (parseScene, in the Bullet adapter) links bhydro.
 set(BHYDRO_FUZZ_READER_SOURCES
-  database/bemio_io.cpp database/capytaine_import.cpp database/h5_util.cpp database/isolated_read.cpp
+  database/aqwa_import.cpp database/bemio_io.cpp database/capytaine_import.cpp database/h5_util.cpp database/isolated_read.cpp
   database/json_io.cpp database/nemoh_import.cpp database/netcdf3_header.cpp database/text_util.cpp database/wamit_import.cpp
   hydro_database.cpp mesh/mesh.cpp mesh/mesh_io.cpp mesh/mesh_self_intersection.cpp mesh/mesh_validation.cpp
   mesh/gltf_check.cpp mesh/obj_reader.cpp mesh/ply_reader.cpp mesh/stl_reader.cpp mesh/text_lines.cpp

@@ -16,6 +16,7 @@
 #include "bhydro/aqwa_import.h"
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "bhydro/scene.h"
 #include "bhydro/waves.h"
 #include "test_support.h"
@@ -418,6 +419,31 @@ TEST(AqwaImport, MalformedFilesNameTheFileLineAndValue) {
     const std::string path = writeCase("empty", "hello\n");
     EXPECT_TRUE(test::contains(errorOf([&] { readAqwaLis(path); }), "no 'S T R U C T U R E' banner"));
   }
+}
+
+// The fuzz harness's entry point (fuzz/fuzz_database_aqwa.cpp): the listing's bytes read as the
+// file is, CRLF line ends as LF, and the same messages with `name` in place of the path.
+TEST(AqwaImport, FromMemoryReadsAsFromTheFile) {
+  const Case c;
+  const std::string text = writeLis(c);
+  const MultiBodyDatabase from_file = readAqwaLis(writeCase("memory", text));
+  std::string crlf;
+  for (char ch : text) crlf += ch == '\n' ? std::string("\r\n") : std::string(1, ch);
+  for (const std::string& bytes : {text, crlf}) {
+    const MultiBodyDatabase db = readAqwaLisFromMemory(bytes, "in_memory.LIS");
+    ASSERT_EQ(db.bodyCount(), from_file.bodyCount());
+    EXPECT_EQ(db.omega, from_file.omega);
+    EXPECT_EQ(db.heading, from_file.heading);
+    ASSERT_EQ(db.added_mass.size(), from_file.added_mass.size());
+    for (std::size_t w = 0; w < db.added_mass.size(); ++w) {
+      EXPECT_EQ(db.added_mass[w], from_file.added_mass[w]) << w;
+      EXPECT_EQ(db.damping[w], from_file.damping[w]) << w;
+    }
+    EXPECT_EQ(db.excitation[1][2], from_file.excitation[1][2]);
+    EXPECT_EQ(db.drift_far_field[2][1], from_file.drift_far_field[2][1]);
+  }
+  const std::string e = errorOf([&] { readAqwaLisFromMemory("hello\n", "in_memory.LIS"); });
+  EXPECT_TRUE(test::contains(e, "in_memory.LIS") && test::contains(e, "no 'S T R U C T U R E' banner")) << e;
 }
 
 TEST(AqwaImport, DbInfoAndConvertReadTheListing) {

@@ -30,4 +30,7 @@ MultiBodyDatabase readBemioFromMemory(const std::string& bytes, const std::strin
 // A Capytaine dataset's bytes, NetCDF3 classic or NetCDF4 (readCapytaine).
 MultiBodyDatabase readCapytaineFromMemory(const std::string& bytes, const std::string& name);
 
+// An AQWA-LINE listing's bytes, every structure (readAqwaLis, aqwa_import.h).
+MultiBodyDatabase readAqwaLisFromMemory(const std::string& bytes, const std::string& name);
+
 }  // namespace bhydro

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "bhydro/error.h"
+#include "bhydro/memory_readers.h"
 #include "bhydro/waves.h"
 #include "text_util.h"
 
@@ -146,7 +147,8 @@ struct ForceData {
 
 class LisReader {
  public:
-  explicit LisReader(std::string path) : path_(std::move(path)), lines_(text::readLines(path_)) {}
+  // `path` names the file in the messages; `lines` are its contents (text::readLines).
+  LisReader(std::string path, std::vector<std::string> lines) : path_(std::move(path)), lines_(std::move(lines)) {}
 
   MultiBodyDatabase read() {
     for (line_ = 0; line_ < lines_.size(); ++line_) step();
@@ -676,6 +678,10 @@ class LisReader {
 
 }  // namespace
 
-MultiBodyDatabase readAqwaLis(const std::string& path) { return LisReader(path).read(); }
+MultiBodyDatabase readAqwaLis(const std::string& path) { return LisReader(path, text::readLines(path)).read(); }
+
+MultiBodyDatabase readAqwaLisFromMemory(const std::string& bytes, const std::string& name) {
+  return LisReader(name, text::splitLines(bytes)).read();
+}
 
 }  // namespace bhydro
