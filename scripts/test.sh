@@ -7,15 +7,16 @@
 #            BHYDRO_ASAN_TESTS (LeakSanitizer suppressions: tests/lsan.supp)
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
 #            each on their seed corpus fuzz/corpus/NAME/, BHYDRO_JOBS at a time
-# Environment: BHYDRO_STAGES (default "release asan fuzz", all three: measured cold inside the
-# 60 min goal on 2 cores, docs/development.md "Measured"; "release" alone for a quick run),
+# Environment: BHYDRO_STAGES (default "release": "release asan fuzz" becomes the default once a
+# cold run of all three fits the 60 min goal on 2 cores; measured at about 84 min in the fifth
+# session, docs/development.md "Measured, fifth session"),
 # BHYDRO_ASAN_TESTS ("all", the default: the whole suite under the sanitizers; "reduced": the
 # test programs of asan_programs below, which reach the project's own memory handling),
 # BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of the whole suite left to the
 # release stage, default none), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-stages="${BHYDRO_STAGES:-release asan fuzz}"
+stages="${BHYDRO_STAGES:-release}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
 asan_tests="${BHYDRO_ASAN_TESTS:-all}"
 asan_exclude="${BHYDRO_ASAN_EXCLUDE:-}"

@@ -76,7 +76,7 @@ add_test(NAME PackageConsumer COMMAND ${CMAKE_COMMAND}
          -DPACKAGE_DIR=${PROJECT_BINARY_DIR} -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
          "-DSANITIZE_FLAGS=${BHYDRO_SANITIZE_FLAGS}" -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run.cmake)
 set_tests_properties(PackageConsumer PROPERTIES TIMEOUT ${BHYDRO_TEST_TIMEOUT} ENVIRONMENT "${BHYDRO_SANITIZER_ENV}"
-                     COST 60)
+                     COST 23)
 
 # The longest tests first under ctest -j (ctest_costs.cmake), read after the discovered tests'
 # lists (appended last to TEST_INCLUDE_FILES, after every gtest_discover_tests above).

@@ -4,49 +4,49 @@
 # no Testing/Temporary/CTestCostData.txt, starts the tests in their order and, with -j2, a long
 # test started last leaves the other core idle at the end; with these costs it starts the longest
 # first (once a run has written the cost data, ctest uses its own measurements). The values are
-# seconds of the sanitizer build (docs/development.md, "Measured, fifth session"); only the order
-# matters, so the Release build uses them too.
+# the wall seconds of the 40 longest tests of the whole suite under ASan + UBSan at -O2, -j2, on
+# a loaded machine (fifth session, docs/development.md); only the order matters, so the Release
+# build uses them too.
 set(BHYDRO_TEST_COSTS
-  QuadraticVelocitySceneTest.FixedBodyAddsTheFrequencyDomainQuadraticVelocityMean 365
-  SimulationAutoDatabaseTest.FiniteDepthSceneSolvesInThatDepth 236
-  bemGreenFunctionFiniteDepth.MatchesDirectQuadratureOverTheRange 221
-  SimulationAutoDatabaseTest.SolvesOnceCachesAndReuses 165
-  MovingBodyTermsSceneTest.FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions 160
-  CoupledRadiation.TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto 151
-  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheNearFieldAtTheSameMotions 137
-  bemSolverFiniteDepth.BottomMountedCylinderMatchesMacCamyFuchs 103
-  bemMiddleFieldDrift.SeedCylinderMatchesFarField 101
-  bemNearFieldDrift.GradingTowardsTheBilgeConvergesTheFloatingCylinder 97
-  bemFastSolver.DatabaseWithinOneTenthPercent 93
-  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftWithTheCompleteTerms 67
-  bemFastSolver.NoDenseMatrixOnTheFastPath 59
-  bemSolver.SymmetricSolveEqualsTheFullSolve 58
-  bemMiddleFieldDrift.FiniteDepthSeedCylinderMatchesFarField 56
-  bemFastSolver.AgreesWithDenseSolver 50
-  RadiationKernelPanelTest.CoefficientsRebuiltFromTheKernelMatchThePanelSolver 50
-  bemNearFieldDrift.FixedCylinderLimits 47
-  bemNearFieldDrift.CylinderMatchesFarField 46
-  bemGreenFunction.MatchesDirectQuadratureOverTheRange 46
-  ValidateTest.QuickValidationPassesAndWritesTheReport 42
-  MovingBodyTermsSceneTest.FloatingHemisphereDriftIsTheFarFieldAtTheSameMotions 40
-  bemCli.RejectsBadInput 38
-  bemCli.SolvesTheFloatingBodiesOfASceneTogether 37
-  bemSolverFiniteDepth.NearFieldMatchesFarFieldDriftInFiniteDepth 35
-  bemSolver.HemisphereSurgeMatchesHulme 34
-  bemMiddleFieldDrift.YawMomentOfAnAsymmetricBody 34
-  MovingBodyTermsSceneTest.FloatingHemisphereDriftWithTheCompleteTerms 34
-  bemMiddleFieldDrift.IndependentOfTheControlSurface 33
-  PythonModule 33
-  bemSolver.HemisphereHeaveMatchesHulmeMultipoles 32
-  BemMpi.RanksWriteTheSingleProcessDatabase 32
-  bemSolver.LidRemovesIrregularFrequencies 31
-  bemFrequencyParallel.OneFrequencyDatabaseWithMiddleFieldIsTheSameOnOneTwoAndFourThreads 31
-  SimulationCoupledDatabase.TheFileBhydroBemWritesOfTheSceneMovesAsTheSystemCoupledInCpp 30
-  bemSolver.KramersKronigRebuildsAddedMass 28
-  bemGreenFunctionFiniteDepth.LargeDepthReproducesInfiniteDepth 28
-  bemSolverFiniteDepth.SymmetryAndNearFieldDriftInFiniteDepth 26
-  bemFrequencyParallel.FastPathEqualsReferencePath 24
-  bemCli.SolvesAndWritesJsonAndHdf5 24
+  MovingBodyTermsSceneTest.FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions 521
+  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheNearFieldAtTheSameMotions 435
+  CoupledRadiation.TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto 250
+  QuadraticVelocitySceneTest.FixedBodyAddsTheFrequencyDomainQuadraticVelocityMean 220
+  bemNearFieldDrift.GradingTowardsTheBilgeConvergesTheFloatingCylinder 220
+  bemMiddleFieldDrift.SeedCylinderMatchesFarField 186
+  ValidateTest.QuickValidationPassesAndWritesTheReport 165
+  bemFastSolver.DatabaseWithinOneTenthPercent 128
+  SimulationAutoDatabaseTest.FiniteDepthSceneSolvesInThatDepth 108
+  DampingModelsTest.LinearRollDecayHasTheLogarithmicDecrementOfItsDampingRatio 106
+  WaveKernelsTest.CarriedPhasesMatchTheFreshEvaluationOverManySubsteps 96
+  SimulationAutoDatabaseTest.SolvesOnceCachesAndReuses 92
+  MovingBodyTermsSceneTest.FloatingHemisphereDriftIsTheFarFieldAtTheSameMotions 77
+  IkedaRollDampingTest.BargeRollDecayLosesTheEnergyTheEstimatePredicts 75
+  HydroWorldTest.AddedMassLargerThanTheBodyIsStableAndSetsThePeriod 71
+  SimulationCoupledDatabase.TheFileBhydroBemWritesOfTheSceneMovesAsTheSystemCoupledInCpp 65
+  bemFastSolver.AgreesWithDenseSolver 58
+  bemSolverFiniteDepth.BottomMountedCylinderMatchesMacCamyFuchs 57
+  bemMiddleFieldDrift.IndependentOfTheControlSurface 54
+  RaoAnalysisTest.LongWavesAreFollowed 51
+  RaoAnalysisTest.FirstHarmonicsIndependentOfHeightAndSecondQuadratic 50
+  bemSolver.SymmetricSolveEqualsTheFullSolve 47
+  DampingModelsTest.QuadraticRollDecayLosesTheEnergyOfItsDampingPerCycle 46
+  BemMultiBody.ReciprocityErrorFallsWithThePanelSize 42
+  RadiationSceneTest.LightBuoyIsStableAndDecaysAtTheFrequencyDomainNaturalFrequency 40
+  WettedSurfaceTest.HermiteCrossingStartAgreesWithTheSecantStartToTheTolerance 39
+  bemFrequencyParallel.OneFrequencyDatabaseWithMiddleFieldIsTheSameOnOneTwoAndFourThreads 38
+  bemMiddleFieldDrift.YawMomentOfAnAsymmetricBody 36
+  RadiationKernel.TruncationFollowsTheDecay 36
+  bemNearFieldDrift.FixedCylinderLimits 35
+  bemMiddleFieldDrift.FiniteDepthSeedCylinderMatchesFarField 32
+  bemGreenFunctionFiniteDepth.MatchesDirectQuadratureOverTheRange 31
+  BemMultiBody.BodiesNearFieldDriftsSumToTheGroupsFarField 30
+  SecondOrderModelTest.QtfSlowDriftSpectrumMatchesTheFrequencyDomainWithinTenPercent 28
+  SimulationCoupledDatabase.DroppingTheInteractionBlocksChangesTheMotion 27
+  bemNearFieldDrift.CylinderMatchesFarField 25
+  RadiationKernelPanelTest.CoefficientsRebuiltFromTheKernelMatchThePanelSolver 24
+  bemSolver.HemisphereSurgeMatchesHulme 23
+  RaoAnalysisTest.ResultsAreTheSameOnOneTwoAndFourThreads 23
 )
 list(LENGTH BHYDRO_TEST_COSTS bhydro_cost_entries)
 math(EXPR bhydro_cost_last "${bhydro_cost_entries} - 1")
