@@ -3,7 +3,7 @@
 # -fsanitize=fuzzer-no-link,address,undefined (cmake/BulletHydroSanitizers.cmake); the
 # harnesses add libFuzzer's main. `fuzz_all` builds them all.
 #
-# The mesh and database harnesses link a static library of the reader sources alone (the 23
+# The mesh and database harnesses link a static library of the reader sources alone (the 24
 # translation units their entry points reach, found from the objects' undefined symbols), not
 # the whole of bhydro: building them takes minutes instead of the whole instrumented library
 # (about 170 translation units), and the fuzzer's coverage map holds the readers' code only.
