@@ -138,5 +138,19 @@ TEST(FuzzRegressionTest, GltfLineStripWithoutPositionIsAnErrorBeforeAssimp) {
   }
 }
 
+// fuzz_mesh_gltf (fifth session): an indexed LINE_LOOP (mode 2) whose index bufferView has its
+// "byteOffset" misspelt, so the indices are read from the vertex floats and run past the 8
+// vertices; assimp 5.2.5 crashed on it (a null read inside Importer::ReadFile, no frame of
+// ours). Refused by gltf_check.h before assimp sees it, from memory and from a path.
+TEST(FuzzRegressionTest, GltfIndexedLineLoopIsAnErrorBeforeAssimp) {
+  const std::string path = test::sourcePath("fuzz/regressions/mesh_gltf_line_loop_assimp_segv.gltf");
+  const std::string bytes = test::readFile(path);
+  for (const std::string& message : {errorOf([&] { loadMeshFromMemory(bytes, ".gltf", path); }),
+                                     errorOf([&] { loadMesh(path); })}) {
+    EXPECT_TRUE(contains(message, path)) << message;
+    EXPECT_TRUE(contains(message, "glTF mesh 0 primitive 0 is an indexed LINE_LOOP (mode 2)")) << message;
+  }
+}
+
 }  // namespace
 }  // namespace bhydro

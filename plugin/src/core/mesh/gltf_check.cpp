@@ -343,6 +343,15 @@ class GltfChecker {
           failAt(what, "has mode " + show(mode) + " with " + show(corners) + " " +
                            (primitive.find("indices") != primitive.end() ? "indices" : "vertices") + ", fewer than its " +
                            show(least));
+        // The second fuzz finding (fifth session): an indexed LINE_LOOP whose indices pass the
+        // vertex count (here read from the vertex bytes: the index view's byteOffset misspelt)
+        // makes assimp 5.2.5's loop builder skip faces it has already counted, and a later step
+        // reads a face that was never written (a null read inside Importer::ReadFile). The index
+        // values are not checked here (that would decode every buffer); a hull needs triangles
+        // (modes 4-6) and loops carry none, so an indexed loop is refused by name.
+        if (mode == 2.0 && primitive.find("indices") != primitive.end())
+          failAt(what, "is an indexed LINE_LOOP (mode 2), which assimp 5.2 cannot read safely; a hull needs "
+                       "triangles (mode 4, 5 or 6)");
       }
     }
   }
