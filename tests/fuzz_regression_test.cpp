@@ -152,5 +152,23 @@ TEST(FuzzRegressionTest, GltfIndexedLineLoopIsAnErrorBeforeAssimp) {
   }
 }
 
+// fuzz_database_nemoh (fifth session): a RadiationCoefficients.tec zone titled "Motion of body
+// 0001766944015 in DoF 1": 6 (b - 1) overflowed int (UBSan: signed integer overflow in
+// nemoh_import.cpp). The body number is now checked as a number, 1..100, before it is an int.
+TEST(FuzzRegressionTest, NemohBodyNumberBeyondIntIsAnErrorNamingTheFile) {
+  const std::string input = test::readFile(test::sourcePath("fuzz/regressions/database_nemoh_body_number_overflow.bin"));
+  const std::string folder = test::scratchDir("fuzz_nemoh_body_overflow");
+  // As the harness writes it (fuzz/fuzz_database_nemoh.cpp): the parts between NUL bytes are
+  // RadiationCoefficients.tec and Nemoh.cal.
+  const std::size_t nul = input.find('\0');
+  const std::string tec = folder + "/Results/RadiationCoefficients.tec";
+  test::writeFile(tec, input.substr(0, nul));
+  test::writeFile(folder + "/Nemoh.cal", input.substr(nul + 1));
+  const std::string message = errorOf([&] { importNemoh(folder); });
+  EXPECT_TRUE(contains(message, tec)) << message;
+  EXPECT_TRUE(contains(message, "body 1766944015")) << message;
+  EXPECT_TRUE(contains(message, "is not 1..100")) << message;
+}
+
 }  // namespace
 }  // namespace bhydro

@@ -22,6 +22,10 @@
 namespace bhydro {
 namespace {
 
+// Bodies a NEMOH folder may describe (its zone titles' "body <n>"); WAMIT's reader allows the same.
+constexpr int kMaxNemohBodies = 100;
+
+
 namespace fs = std::filesystem;
 
 [[noreturn]] void failAt(const std::string& file, std::size_t line, const std::string& what) {
@@ -222,9 +226,13 @@ MultiBodyDatabase readNemoh(const std::string& dir, const NemohOptions& o) {
     double dof = 0, body = 1;
     if (!numberAfter(z.title, "dof", dof)) failAt(frad, z.line, "zone title without 'DoF <n>': '" + z.title + "'");
     numberAfter(z.title, "body", body);
+    // Both checked as numbers before they become ints: a fuzzed "body 1766944015" made 6 b
+    // overflow (the fifth session's fuzz finding). At most kMaxNemohBodies bodies, as the WAMIT
+    // reader's 600 modes.
+    if (!(dof >= 0.5 && dof < 6.5)) failAt(frad, z.line, "DoF " + std::to_string(dof) + " is not 1..6");
+    if (!(body >= 0.5 && body < kMaxNemohBodies + 0.5))
+      failAt(frad, z.line, "body " + std::to_string(body) + " is not 1.." + std::to_string(kMaxNemohBodies));
     const int j = static_cast<int>(std::lround(dof)) - 1, b = static_cast<int>(std::lround(body)) - 1;
-    if (j < 0 || j > 5) failAt(frad, z.line, "DoF " + std::to_string(dof) + " is not 1..6");
-    if (b < 0) failAt(frad, z.line, "body " + std::to_string(body) + " is not 1..B");
     bodies_in_file = std::max(bodies_in_file, b + 1);
     for (const auto& [line, v] : z.rows) {
       if (v.size() < 13 || (v.size() - 1) % 12 != 0)

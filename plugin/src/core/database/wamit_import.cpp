@@ -236,6 +236,9 @@ struct Run {
 
 // Mode index 1..6B -> 0..6B-1 (growing `modes` as it goes).
 int modeIndex(double v, const std::string& file, std::size_t line, int& modes) {
+  // The range first: lround of a number beyond long is unspecified.
+  if (!(v >= 0.5 && v < 600.5))
+    failAt(file, line, "mode index " + show(v) + " is not 1..6B (B bodies, 6 rigid-body modes each)");
   const int i = static_cast<int>(std::lround(v));
   if (std::abs(v - i) > 1e-9 || i < 1 || i > 600)
     failAt(file, line, "mode index " + show(v) + " is not 1..6B (B bodies, 6 rigid-body modes each)");
