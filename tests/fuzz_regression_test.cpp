@@ -170,5 +170,15 @@ TEST(FuzzRegressionTest, NemohBodyNumberBeyondIntIsAnErrorNamingTheFile) {
   EXPECT_TRUE(contains(message, "is not 1..100")) << message;
 }
 
+// fuzz_database_aqwa (fifth session): a listing with a "S T R U C T U R E  1910" banner; the
+// reader sized its 6B x 6B matrices per frequency for 1910 structures (2.3 GB, libFuzzer's
+// out-of-memory). Structure numbers above 100 are an error naming the file and line.
+TEST(FuzzRegressionTest, AqwaStructureNumberBeyondTheLimitIsAnErrorBeforeTheAllocation) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_aqwa_structure_number_oom.lis");
+  const std::string message = errorOf([&] { readAqwaLisFromMemory(test::readFile(path), path); });
+  EXPECT_TRUE(contains(message, path)) << message;
+  EXPECT_TRUE(contains(message, "structure number 1910 is more than the 100 structures")) << message;
+}
+
 }  // namespace
 }  // namespace bhydro

@@ -26,6 +26,9 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
+// Structures a listing may number (the WAMIT and NEMOH readers take as many bodies): the
+// matrices are 6B x 6B per frequency, and a fuzzed "S T R U C T U R E  1910" asked for 2.3 GB.
+constexpr int kMaxAqwaStructures = 100;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -86,7 +89,9 @@ int structureNumber(const std::string& line) {
   std::size_t i = at + key.size();
   while (i < line.size() && line[i] == ' ') ++i;
   if (i >= line.size() || !std::isdigit(static_cast<unsigned char>(line[i]))) return 0;
-  return std::atoi(line.c_str() + i);
+  int s = 0;  // digits read with a cap, not atoi (whose overflow is undefined)
+  for (; i < line.size() && std::isdigit(static_cast<unsigned char>(line[i])) && s <= 1000000; ++i) s = 10 * s + (line[i] - '0');
+  return s;
 }
 
 enum class Section { kOther, kGlobal, kMass, kFrequencyTable, kHydrostatics, kHydrodynamic, kLowHigh, kDrift };
@@ -180,6 +185,9 @@ class LisReader {
     const std::string& line = lines_[line_];
     const std::string t = trim(line);
     if (const int s = structureNumber(line); s > 0) {
+      if (s > kMaxAqwaStructures)
+        fail("structure number " + std::to_string(s) + " is more than the " + std::to_string(kMaxAqwaStructures) +
+             " structures a listing may hold");
       structure_ = s;
       structure_count_ = std::max(structure_count_, s);
     }
