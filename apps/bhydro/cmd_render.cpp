@@ -1,11 +1,12 @@
 // bhydro render (SCENE.json | --demo NAME) --out FILE.(mp4|gif|png) [--width W --height H --fps F
 // --duration S --start S --camera fixed|orbit|follow --pressure --samples N --quality low|medium|high
-// --quiet]
+// --quiet --profile --serial-frames]
 // bhydro render --replay RUN.csv --scene SCENE.json --out FILE.(mp4|gif|png) [same options]
 // Films a scene off-screen (docs/rendering.md). Physics steps at the scene's dt; frames sample
 // it every 1/fps of simulated time. A .png is one still of the state at the end. With --replay
 // the frames come from a recorded run (the CSV of bhydro run) instead, without simulating.
 #if defined(BHYDRO_HAVE_RENDER)
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 
@@ -27,6 +28,8 @@ struct Options {
   render::ClipOptions clip;
   bool pressure = false;
   bool quiet = false;
+  bool profile = false;
+  bool serial_frames = false;
 };
 
 int run(Options& o) {
@@ -50,6 +53,7 @@ int run(Options& o) {
   }
   if (o.pressure) o.clip.pressure_view = true;
   o.clip.progress = !o.quiet;
+  o.clip.overlap_frames = !o.serial_frames;
   Simulation sim(scene);
   render::ClipReport r;
   if (!o.replay.empty()) {
@@ -68,6 +72,18 @@ int run(Options& o) {
             << r.simulated_s << " s simulated in " << r.steps
             << " steps; " << r.wall_s << " s wall (" << fps << " frames/s; physics " << r.physics_s << " s, render "
             << r.render_s << " s, encode " << r.encode_s << " s)\n";
+  if (o.profile) {
+    // How parallel the frame loop was (docs/performance-render.md, "Frame loop"): CPU of all of
+    // this process's threads over the loop's wall time (ffmpeg not included).
+    std::cout << "loop: " << r.loop_wall_s << " s wall, " << r.process_cpu_s << " s CPU of the process ("
+              << r.rasteriser_cpu_s << " s llvmpipe's threads), CPU / wall " << std::setprecision(3)
+              << (r.loop_wall_s > 0 ? r.process_cpu_s / r.loop_wall_s : 0.0) << "\n";
+    const double frames = std::max(1, r.frames);
+    std::cout << std::setprecision(2) << "main thread, ms a frame (wall / CPU):\n";
+    for (const auto& phase : r.main_thread)
+      std::cout << "  " << phase.name << ": " << 1000.0 * phase.wall_s / frames << " / "
+                << 1000.0 * phase.cpu_s / frames << "\n";
+  }
   return 0;
 }
 
@@ -94,6 +110,10 @@ const bool registered = registerCommand(
            ->check(CLI::IsMember({"low", "medium", "high"}));
        app.add_flag("--pressure", o->pressure, "Engineer's view: hull triangles by pressure, waterline");
        app.add_flag("--quiet", o->quiet, "No progress bar");
+       app.add_flag("--profile", o->profile,
+                    "Print the frame loop's main-thread time by phase and its CPU / wall ratio");
+       app.add_flag("--serial-frames", o->serial_frames,
+                    "Read each frame back before drawing the next (for measurements; the same pictures)");
        return [o] { return run(*o); };
      }});
 

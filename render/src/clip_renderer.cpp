@@ -3,11 +3,13 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <filesystem>
 #include <future>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <utility>
 
 #include "bhydro/error.h"
@@ -16,6 +18,7 @@
 #include "bhydro_render/progress_bar.h"
 #include "bhydro_render/scene_renderer.h"
 #include "bhydro_render/video_writer.h"
+#include "thread_clock.h"
 
 namespace bhydro::render {
 namespace {
@@ -88,31 +91,76 @@ ClipReport renderFrames(FrameSource& source, const RenderDef& scene_look, double
       return std::make_pair(std::move(f), since(t0));
     });
   };
-  auto next = fetch(frame_time(0));
-  for (int k = 0; k < samples; ++k) {
-    auto [frame, physics_s] = next.get();
-    report.physics_s += physics_s;
-    if (k + 1 < samples) next = fetch(frame_time(k + 1));
+  // The main thread's phases (ClipReport::main_thread), in loop order.
+  enum PhaseId { kWaitPhysics, kCamera, kDraw, kWait, kConvert, kOverlay, kWrite, kPhaseCount };
+  report.main_thread = {{"wait for the physics thread"}, {"camera and traces"},
+                        {"draw calls (vertex shading, binning)"}, {"wait for the rasteriser"},
+                        {"RGB conversion"}, {"overlays"}, {"write to the video writer"}};
+  const auto loop_start = Clock::now();
+  const double process_cpu0 = std::clock() / double(CLOCKS_PER_SEC);
+  const double rasteriser_cpu0 = liveThreadsCpuSeconds("llvmpipe");
+  ThreadStopwatch phase;
+  auto lap = [&](PhaseId id) { phase.lap(report.main_thread[id].wall_s, report.main_thread[id].cpu_s); };
+
+  // Frame k is submitted to the renderer, and then frame k - 1 collected, overlaid and written:
+  // llvmpipe's rasteriser threads draw frame k - 1 while this thread issues frame k's draw calls
+  // (docs/rendering.md, "Frame loop"). The traces record each frame just before it is overlaid,
+  // as when the frames were drawn one at a time, so the pictures are the same.
+  std::optional<Frame> in_flight;
+  auto finishFrame = [&](const Frame& frame) {
+    const auto c0 = SceneRenderer::CallerTimes(renderer.callerTimes());
+    Image image = renderer.collect();
+    const auto& c1 = renderer.callerTimes();
+    report.main_thread[kWait].wall_s += c1.wait_wall_s - c0.wait_wall_s;
+    report.main_thread[kWait].cpu_s += c1.wait_cpu_s - c0.wait_cpu_s;
+    report.main_thread[kConvert].wall_s += c1.convert_wall_s - c0.convert_wall_s;
+    report.main_thread[kConvert].cpu_s += c1.convert_cpu_s - c0.convert_cpu_s;
+    phase = ThreadStopwatch();
+    report.render_s += c1.wait_wall_s - c0.wait_wall_s + c1.convert_wall_s - c0.convert_wall_s;
+    const auto t0 = Clock::now();
     traces.record(frame);
-    const Camera camera = rig.update(frame, frame_dt);
-    if (still && k + 1 < samples) {
-      bar.update(k + 1);
-      continue;
-    }
-    auto t0 = Clock::now();
-    Image image = renderer.render(frame, camera);
-    report.render_s += since(t0);
-    t0 = Clock::now();
     traces.draw(image);
     drawTitleAndTime(image, title, look.show_time, frame.time);
     if (look.pressure_view) drawPressureLegend(image, renderer.lastPressureScale());
     if (o.on_frame) o.on_frame(image, report.frames);
+    lap(kOverlay);
     if (still) writePng(image, o.out);
     else video->write(std::move(image));
+    lap(kWrite);
     ++report.frames;
     report.encode_s += since(t0);
-    bar.update(still ? k + 1 : report.frames);
+    bar.update(still ? samples : report.frames);
+  };
+  auto next = fetch(frame_time(0));
+  for (int k = 0; k < samples; ++k) {
+    phase = ThreadStopwatch();
+    auto [frame, physics_s] = next.get();
+    lap(kWaitPhysics);
+    report.physics_s += physics_s;
+    if (k + 1 < samples) next = fetch(frame_time(k + 1));
+    const Camera camera = rig.update(frame, frame_dt);
+    if (still && k + 1 < samples) {
+      traces.record(frame);
+      lap(kCamera);
+      bar.update(k + 1);
+      continue;
+    }
+    lap(kCamera);
+    const auto t0 = Clock::now();
+    renderer.submit(frame, camera);
+    lap(kDraw);
+    report.render_s += since(t0);
+    if (!o.overlap_frames) {
+      finishFrame(frame);
+      continue;
+    }
+    if (in_flight) finishFrame(*in_flight);
+    in_flight = std::move(frame);
   }
+  if (in_flight) finishFrame(*in_flight);
+  report.loop_wall_s = since(loop_start);
+  report.process_cpu_s = std::clock() / double(CLOCKS_PER_SEC) - process_cpu0;
+  report.rasteriser_cpu_s = liveThreadsCpuSeconds("llvmpipe") - rasteriser_cpu0;
   const auto t0 = Clock::now();
   if (video) video->finish();
   report.encode_s += since(t0);

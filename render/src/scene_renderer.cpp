@@ -13,6 +13,7 @@
 #include "ocean_surface.h"
 #include "shaders.h"
 #include "shadow_map.h"
+#include "thread_clock.h"
 
 namespace bhydro::render {
 namespace {
@@ -191,6 +192,14 @@ struct SceneRenderer::Impl {
   double seabed_depth = 1e4;
   double pressure_scale = 0.0;
   PassClock clock;
+  // Frames submitted and not yet collected (SceneRenderer::submit): each one's read-back goes
+  // into a pixel-buffer object of its own, with a fence after it; `first_pending` is the oldest.
+  GLuint readback[kFramesInFlight] = {};
+  GLsync readback_done[kFramesInFlight] = {};
+  double pending_pressure_scale[kFramesInFlight] = {};
+  int first_pending = 0, pending = 0;
+  double collected_pressure_scale = 0.0;
+  CallerTimes caller;
 
   Impl(std::shared_ptr<const SceneLook> l, bool time_passes) : look(std::move(l)), clock(time_passes) {}
 };
@@ -263,6 +272,13 @@ SceneRenderer::SceneRenderer(std::shared_ptr<const SceneLook> scene_look, const 
   glEnableVertexAttribArray(1);
   glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 5 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
   glBindVertexArray(0);
+
+  glGenBuffers(kFramesInFlight, m.readback);
+  for (GLuint pbo : m.readback) {
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, pbo);
+    glBufferData(GL_PIXEL_PACK_BUFFER, GLsizeiptr(w) * h * 4, nullptr, GL_STREAM_READ);
+  }
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
 
   glGenVertexArrays(1, &m.empty_vao);
   // About one grid cell per kOceanCellPixels squared.
@@ -358,6 +374,9 @@ SceneRenderer::~SceneRenderer() {
   glDeleteVertexArrays(1, &m.empty_vao);
   glDeleteBuffers(1, &m.spray_vbo);
   glDeleteVertexArrays(1, &m.spray_vao);
+  for (GLsync fence : m.readback_done)
+    if (fence) glDeleteSync(fence);
+  glDeleteBuffers(kFramesInFlight, m.readback);
   m.shadow.reset();
   for (GLuint program : {m.sky, m.water, m.solid, m.spray, m.depth_only}) glDeleteProgram(program);
   const GLuint framebuffers[] = {m.solid_fbo, m.picture_fbo}, textures[] = {m.solid_color, m.solid_depth},
@@ -369,7 +388,9 @@ SceneRenderer::~SceneRenderer() {
 
 std::string SceneRenderer::contextDescription() const { return impl_->context->description(); }
 int SceneRenderer::samples() const { return impl_->samples; }
-double SceneRenderer::lastPressureScale() const { return impl_->pressure_scale; }
+double SceneRenderer::lastPressureScale() const { return impl_->collected_pressure_scale; }
+int SceneRenderer::framesInFlight() const { return impl_->pending; }
+const SceneRenderer::CallerTimes& SceneRenderer::callerTimes() const { return impl_->caller; }
 std::size_t SceneRenderer::splashParticleCount() const { return impl_->splashes.particles().size(); }
 const std::vector<PassTime>& SceneRenderer::passTimes() const { return impl_->clock.passes(); }
 
@@ -514,11 +535,22 @@ void SceneRenderer::drawCompartmentWater(Impl& m, const Frame& frame) {
 }
 
 Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
+  if (impl_->pending > 0)
+    throw Error("SceneRenderer::render: a submitted frame has not been collected (collect() it first)");
+  submit(frame, camera);
+  return collect();
+}
+
+void SceneRenderer::submit(const Frame& frame, const Camera& camera) {
   auto& m = *impl_;
   const SceneLook& look = *m.look;
   if (frame.bodies.size() != look.bodies.size())
     throw Error("SceneRenderer: the frame at t = " + std::to_string(frame.time) + " s has " +
                 std::to_string(frame.bodies.size()) + " bodies, the scene " + std::to_string(look.bodies.size()));
+  if (m.pending >= kFramesInFlight)
+    throw Error("SceneRenderer::submit: " + std::to_string(kFramesInFlight) +
+                " frames are in flight already (collect() one first)");
+  ThreadStopwatch stopwatch;
   m.context->makeCurrent();
   m.clock.start();
   const int w = settings_.width, h = settings_.height;
@@ -729,14 +761,46 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
 
   m.clock.mark("spray, compartments, waterline");
 
-  // Read back, bottom row first in GL.
+  // Read back into this frame's pixel-buffer object, bottom row first in GL. The copy is queued
+  // behind the draws (llvmpipe does it with a shader of its own), the fence marks its end, and
+  // the flush hands the frame to the rasteriser threads: nothing here waits for them.
+  const int slot = (m.first_pending + m.pending) % kFramesInFlight;
   glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored sRGB bytes as they are
   glBindFramebuffer(GL_READ_FRAMEBUFFER, m.picture_fbo);
-  std::vector<std::uint8_t> rgba(std::size_t(w) * h * 4);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  gl::check("SceneRenderer::render");
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, m.readback[slot]);
+  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  if (m.readback_done[slot]) glDeleteSync(m.readback_done[slot]);
+  m.readback_done[slot] = glFenceSync(GL_SYNC_GPU_COMMANDS_COMPLETE, 0);
+  glFlush();
+  gl::check("SceneRenderer::submit");
+  m.pending_pressure_scale[slot] = m.pressure_scale;
+  ++m.pending;
   m.clock.mark("read-back");
+  stopwatch.lap(m.caller.draw_wall_s, m.caller.draw_cpu_s);
+}
+
+Image SceneRenderer::collect() {
+  auto& m = *impl_;
+  if (m.pending == 0) throw Error("SceneRenderer::collect: no frame has been submitted");
+  ThreadStopwatch stopwatch;
+  m.context->makeCurrent();
+  const int slot = m.first_pending;
+  const int w = settings_.width, h = settings_.height;
+  // Wait for this frame's fence only (a later frame may still be drawn). The map then waits for
+  // nothing: llvmpipe waits only for scenes that still reference the buffer, and the scene that
+  // wrote it has finished.
+  const GLenum waited = glClientWaitSync(m.readback_done[slot], GL_SYNC_FLUSH_COMMANDS_BIT, GLuint64(-1));
+  if (waited == GL_WAIT_FAILED) throw Error("SceneRenderer::collect: waiting for the frame's read-back failed");
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, m.readback[slot]);
+  const auto* rgba = static_cast<const std::uint8_t*>(glMapBufferRange(
+      GL_PIXEL_PACK_BUFFER, 0, GLsizeiptr(w) * h * 4, GL_MAP_READ_BIT));
+  if (!rgba) {
+    glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+    throw Error("SceneRenderer::collect: cannot map the frame's read-back buffer");
+  }
+  stopwatch.lap(m.caller.wait_wall_s, m.caller.wait_cpu_s);
   Image image(w, h);
   for (int y = 0; y < h; ++y) {
     const std::uint8_t* src = &rgba[std::size_t(h - 1 - y) * w * 4];
@@ -747,7 +811,14 @@ Image SceneRenderer::render(const Frame& frame, const Camera& camera) {
       dst[3 * x + 2] = src[4 * x + 2];
     }
   }
+  glUnmapBuffer(GL_PIXEL_PACK_BUFFER);
+  glBindBuffer(GL_PIXEL_PACK_BUFFER, 0);
+  gl::check("SceneRenderer::collect");
+  m.collected_pressure_scale = m.pending_pressure_scale[slot];
+  m.first_pending = (slot + 1) % kFramesInFlight;
+  --m.pending;
   m.clock.mark("RGB conversion");
+  stopwatch.lap(m.caller.convert_wall_s, m.caller.convert_cpu_s);
   return image;
 }
 

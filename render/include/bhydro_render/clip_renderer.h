@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <optional>
+#include <vector>
 #include <string>
 
 #include "bhydro/render_def.h"
@@ -27,6 +28,10 @@ struct ClipOptions {
   bool progress = true;                // progress bar on stderr
   std::optional<bool> pressure_view;   // overrides the scene's render.pressure_view
   std::string camera_mode;             // overrides render.camera.mode when not empty
+  // Frame k + 1's draw calls are issued while frame k is rasterised (docs/rendering.md, "Frame
+  // loop"); false: each frame is read back before the next is drawn, for measurements only
+  // (the pictures are the same).
+  bool overlap_frames = true;
   // Called with every finished frame (after the overlays), e.g. by tests; may be empty.
   std::function<void(const Image&, int frame)> on_frame;
 };
@@ -40,6 +45,18 @@ struct ClipReport {
                                        // on a thread of its own, overlapping the drawing
   double render_s = 0.0;               // drawing and reading back
   double encode_s = 0.0;               // overlays and writing (incl. waiting for ffmpeg)
+  // How parallel the loop was (docs/performance-render.md, "Frame loop"): the main thread's wall
+  // and CPU time in each phase, in order, and the CPU of the process's threads over the loop
+  // (from /proc/self/task; ffmpeg is a process of its own and not counted).
+  struct Phase {
+    std::string name;
+    double wall_s = 0.0;
+    double cpu_s = 0.0;
+  };
+  std::vector<Phase> main_thread;
+  double loop_wall_s = 0.0;            // from the first frame's fetch to the last frame written
+  double process_cpu_s = 0.0;          // all threads of this process over the loop
+  double rasteriser_cpu_s = 0.0;       // llvmpipe's threads ("llvmpipe-N") over the loop
   std::string context;                 // the GL context's description
   std::string quality;                 // the look drawn: low, medium or high
   int samples = 0;                     // multisampling of the solids (0: none)

@@ -69,19 +69,41 @@ class SceneRenderer {
   SceneRenderer(const SceneRenderer&) = delete;
   SceneRenderer& operator=(const SceneRenderer&) = delete;
 
-  // Draws `frame` seen by `camera` and returns the picture. Throws bhydro::Error when the frame
-  // has another number of bodies than the look.
+  // Draws `frame` seen by `camera` and returns the picture: submit() and collect(). Throws
+  // bhydro::Error when the frame has another number of bodies than the look, or when a
+  // submitted frame has not been collected yet.
   Image render(const Frame& frame, const Camera& camera);
+  // The two halves of render(), so that a clip overlaps its frames (docs/rendering.md,
+  // "Frame loop"): submit() issues the frame's draw calls and its read-back into a pixel-buffer
+  // object and flushes them, so that llvmpipe's rasteriser threads draw it while the caller
+  // prepares and submits the next frame; collect() waits for the oldest submitted frame and
+  // returns its picture. At most kFramesInFlight frames are submitted and not collected
+  // (submit() throws bhydro::Error beyond; collect() with none pending too). The pictures are
+  // the same bytes as drawn one at a time.
+  static constexpr int kFramesInFlight = 2;
+  void submit(const Frame& frame, const Camera& camera);
+  Image collect();
+  int framesInFlight() const;
 
   const RenderSettings& settings() const { return settings_; }
   std::string contextDescription() const;
   int samples() const;
-  // Pressure mapped to the top of the scale in the last pressure-view frame, Pa.
+  // Pressure mapped to the top of the scale in the last pressure-view frame collected, Pa.
   double lastPressureScale() const;
   // Splash droplets alive after the last frame.
   std::size_t splashParticleCount() const;
   // The passes of the last frame, in order, with RenderSettings::time_passes; empty otherwise.
   const std::vector<PassTime>& passTimes() const;
+  // The calling thread's wall and CPU time in each half of the frames drawn so far (always
+  // measured: a few clock reads a frame), s: the draw calls (with llvmpipe's vertex shading and
+  // binning, which run on the calling thread), the wait for the rasteriser threads, and the
+  // conversion of the read-back to RGB.
+  struct CallerTimes {
+    double draw_wall_s = 0.0, draw_cpu_s = 0.0;
+    double wait_wall_s = 0.0, wait_cpu_s = 0.0;
+    double convert_wall_s = 0.0, convert_cpu_s = 0.0;
+  };
+  const CallerTimes& callerTimes() const;
 
  private:
   struct Impl;
