@@ -4,6 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "bhydro/error.h"
 #include "bhydro/scene.h"
@@ -46,6 +48,15 @@ Stats rows(const Image& im, int y0, int y1) {
   s.r /= n;
   s.g /= n;
   s.b /= n;
+  return s;
+}
+
+// Settings of the small test frames.
+RenderSettings smallFrames(bool pressure_view = false) {
+  RenderSettings s;
+  s.width = kW;
+  s.height = kH;
+  s.pressure_view = pressure_view;
   return s;
 }
 
@@ -116,12 +127,8 @@ TEST(RenderFrame, PressureViewColoursHullByDepth) {
   Simulation sim(boxScene());
   enablePressureRecording(sim);
   sim.step();
-  RenderSettings s;
-  s.width = kW;
-  s.height = kH;
-  s.pressure_view = true;
   const auto look = captureLook(sim);
-  SceneRenderer renderer(look, s);
+  SceneRenderer renderer(look, smallFrames(true));
   Camera cam;
   cam.eye = Vec3(0.0, -6.0, 5.0);
   cam.target = Vec3(0.0, 0.0, -0.3);
@@ -195,6 +202,60 @@ TEST(RenderFrame, RenderingNeverChangesThePhysics) {
   }
   ASSERT_EQ(plain.size(), drawn.size());
   for (std::size_t i = 0; i < plain.size(); ++i) ASSERT_EQ(plain[i], drawn[i]) << "sample " << i;
+}
+
+// The frame loop submits frame k + 1 before it collects frame k (clip_renderer.cpp): the
+// pictures must be the ones drawn one at a time, in order, with each frame's own pressure
+// scale; more frames in flight than the renderer holds, or a collect with none, are errors.
+TEST(RenderFrame, FramesInFlightEqualFramesDrawnOneAtATime) {
+  auto draw = [](bool overlapped) {
+    Simulation sim(boxScene());
+    enablePressureRecording(sim);
+    const auto look = captureLook(sim);
+    SceneRenderer renderer(look, smallFrames(true));
+    std::vector<std::pair<Image, double>> pictures;
+    for (int k = 0; k < 3; ++k) {
+      for (int i = 0; i < 40; ++i) sim.step();  // the box heaves: each frame differs
+      const Frame frame = captureFrame(sim, look);
+      if (!overlapped) {
+        const Image im = renderer.render(frame, sideCamera());
+        pictures.emplace_back(im, renderer.lastPressureScale());
+        continue;
+      }
+      renderer.submit(frame, sideCamera());
+      if (k > 0) {
+        const Image im = renderer.collect();
+        pictures.emplace_back(im, renderer.lastPressureScale());
+      }
+    }
+    if (overlapped) {
+      EXPECT_EQ(renderer.framesInFlight(), 1);
+      const Image im = renderer.collect();
+      pictures.emplace_back(im, renderer.lastPressureScale());
+    }
+    return pictures;
+  };
+  const auto one_at_a_time = draw(false), in_flight = draw(true);
+  ASSERT_EQ(one_at_a_time.size(), 3u);
+  ASSERT_EQ(in_flight.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_TRUE(one_at_a_time[k].first.rgb == in_flight[k].first.rgb) << "frame " << k;
+    EXPECT_EQ(one_at_a_time[k].second, in_flight[k].second) << "frame " << k;
+  }
+  EXPECT_FALSE(one_at_a_time[0].first.rgb == one_at_a_time[2].first.rgb);  // the frames differ
+  EXPECT_NE(one_at_a_time[0].second, one_at_a_time[2].second);
+
+  Simulation sim(boxScene());
+  const auto look = captureLook(sim);
+  SceneRenderer renderer(look, smallFrames());
+  const Frame frame = captureFrame(sim, look);
+  EXPECT_THROW(renderer.collect(), Error);
+  for (int k = 0; k < SceneRenderer::kFramesInFlight; ++k) renderer.submit(frame, sideCamera());
+  EXPECT_THROW(renderer.submit(frame, sideCamera()), Error);
+  EXPECT_THROW(renderer.render(frame, sideCamera()), Error);
+  renderer.collect();
+  renderer.collect();
+  EXPECT_NO_THROW(renderer.render(frame, sideCamera()));
 }
 
 TEST(RenderFrame, CameraProjectsTheTargetToTheCentre) {

@@ -35,12 +35,19 @@ class OceanSurface {
   static constexpr int kFloatsPerVertex = 7;
   const std::vector<float>& vertices() const { return vertices_; }
   const std::vector<unsigned>& indices() const { return indices_; }
+  // Rows the last update() filled (from the bottom of the screen up to the first row wholly on
+  // the horizon ring; the rows above are left as they were and not drawn), the floats of their
+  // vertices, and the indices of their triangles (a prefix of indices()).
+  int rowsUsed() const { return rows_used_; }
+  std::size_t usedVertexFloats() const { return std::size_t(rows_used_) * columns_ * kFloatsPerVertex; }
+  std::size_t usedIndexCount() const { return std::size_t(rows_used_ - 1) * (columns_ - 1) * 6; }
   // Distance beyond which the displacement fades (m) and where it is gone.
   static constexpr double kFadeStart = 350.0;
   static constexpr double kFadeEnd = 900.0;
 
  private:
   int columns_, rows_;
+  int rows_used_;
   double horizon_;
   std::vector<double> x_, y_, eta_, fade_, jacobian_;
   std::vector<float> foam_;

@@ -676,7 +676,7 @@ void SceneRenderer::submit(const Frame& frame, const Camera& camera) {
   m.ocean->update(waves, t, camera.eye, view_proj.cast<double>().inverse(), pressure ? nullptr : &m.foam,
                   m.crest_foam);
   glBindBuffer(GL_ARRAY_BUFFER, m.ocean_vbo);
-  glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->vertices().size() * sizeof(float), m.ocean->vertices().data());
+  glBufferSubData(GL_ARRAY_BUFFER, 0, m.ocean->usedVertexFloats() * sizeof(float), m.ocean->vertices().data());
   m.clock.mark("sea grid (CPU)");
   setCommon(m.water, sun, camera);
   setShadow(m.water, m.shadow.get());
@@ -719,7 +719,7 @@ void SceneRenderer::submit(const Frame& frame, const Camera& camera) {
   }
   setSolids(m.water);
   glBindVertexArray(m.ocean_vao);
-  glDrawElements(GL_TRIANGLES, GLsizei(m.ocean->indices().size()), GL_UNSIGNED_INT, nullptr);
+  glDrawElements(GL_TRIANGLES, GLsizei(m.ocean->usedIndexCount()), GL_UNSIGNED_INT, nullptr);
   m.clock.mark("sea");
 
   // Sky last, on the far plane, where nothing else was drawn: each pixel is shaded once.
