@@ -54,6 +54,40 @@ std::vector<std::string> components(const std::string& path) {
   return out;
 }
 
+// HDF5 keeps freed internal structures on free lists for the next file, up to a size per list:
+// 64 KB a regular list by default (HDF5 1.10.8, H5FL.c). One file's metadata cache structure
+// (H5C_t, whose 64 K-entry hash table alone is 512 KB) is larger, so every open allocated and
+// zeroed it afresh; under AddressSanitizer, whose quarantine hands out fresh pages, that and
+// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (docs/development.md,
+// "Fuzzing, sixth session"). Regular lists may now keep 2 MB each, 8 MB in all, so a process
+// that opens many files reuses one cache structure; the array and block lists (data-sized
+// blocks, which a process reading files of many sizes would accumulate) keep HDF5's defaults.
+void keepFreedMetadataForReuse() {
+  static const bool once = [] {
+    H5set_free_list_limits(8 << 20, 2 << 20, 4 << 20, 256 << 10, 16 << 20, 1 << 20);
+    return true;
+  }();
+  (void)once;
+}
+
+// File image callbacks that read the caller's bytes in place (as H5LTopen_file_image with
+// H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE does; HDF5's "File Image
+// Operations"): without them H5Pset_file_image copies the image into the property list, the
+// property list's copy at H5Fopen copies it again and the core driver a third time. The file
+// is opened read-only, so the library never writes to or resizes the buffer; `udata` is the
+// File's ImageInPlace, and every "allocation" of the image's size is that buffer.
+void* imageMalloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
+  const auto* image = static_cast<const File::ImageInPlace*>(udata);
+  return size == image->size ? const_cast<char*>(image->data) : nullptr;
+}
+void* imageMemcpy(void* dest, const void* src, std::size_t, H5FD_file_image_op_t, void*) {
+  return dest == src ? dest : nullptr;  // every copy is of the buffer onto itself
+}
+void* imageRealloc(void*, std::size_t, H5FD_file_image_op_t, void*) { return nullptr; }  // read-only
+herr_t imageFree(void*, H5FD_file_image_op_t, void*) { return 0; }  // the caller's bytes
+void* udataCopy(void* udata) { return udata; }
+herr_t udataFree(void*) { return 0; }
+
 }  // namespace
 
 bool isHdf5File(const std::string& path) {
@@ -67,9 +101,13 @@ File::File(const std::string& name, const std::string& image) : path_(name) {
   QuietErrors quiet;
   if (image.size() < 8 || std::memcmp(image.data(), "\x89HDF\r\n\x1a\n", 8) != 0)
     throw Error("'" + name + "' is not an HDF5 file (no HDF5 signature)");
+  keepFreedMetadataForReuse();
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  // No backing store: the image is never written back to a file of that name.
-  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 64 * 1024, 0) < 0 ||
+  image_ = {image.data(), image.size()};
+  H5FD_file_image_callbacks_t callbacks{imageMalloc, imageMemcpy, imageRealloc, imageFree, udataCopy, udataFree, &image_};
+  // No backing store: the image is never written back to a file of that name. The callbacks
+  // go before the image (HDF5 refuses them after it).
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 64 * 1024, 0) < 0 || H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0 ||
       H5Pset_file_image(fapl.id, const_cast<char*>(image.data()), image.size()) < 0)
     throw Error("cannot open HDF5 file '" + name + "' from memory (file image)");
   // The core driver refuses a name that exists on disk ("file already exists") and takes two

@@ -14,8 +14,8 @@ class File {
   enum class Mode { kCreate, kRead, kAppend };  // kAppend: an existing file, read and written
   File(const std::string& path, Mode mode);
   // Reads an HDF5 file image (the bytes of a file) held in memory, through HDF5's core driver
-  // (H5Pset_fapl_core, H5Pset_file_image: the library keeps its own copy); `name` stands for
-  // the path in errors.
+  // (H5Pset_fapl_core, H5Pset_file_image), in place: `image` must outlive the File. `name`
+  // stands for the path in errors.
   File(const std::string& name, const std::string& image);
   ~File();
   File(const File&) = delete;
@@ -52,9 +52,16 @@ class File {
 
   [[noreturn]] void fail(const std::string& dataset, const std::string& what) const;
 
+  // The caller's bytes of a file image, which the library reads in place (h5_util.cpp).
+  struct ImageInPlace {
+    const char* data = nullptr;
+    std::size_t size = 0;
+  };
+
  private:
   std::string path_;
   hid_t id_ = -1;
+  ImageInPlace image_;
 };
 
 // True when the file starts with the HDF5 signature (NetCDF4 files are HDF5 files).
