@@ -421,6 +421,18 @@ TEST(AqwaImport, MalformedFilesNameTheFileLineAndValue) {
   }
 }
 
+// A structure number above the bodies a database may declare (limits::kMaxDatabaseBodies = 100,
+// docs/file-formats.md "Limits"): refused by file, line and value before any matrix is sized.
+TEST(AqwaImport, StructureNumberAboveTheBodyLimitNamesTheFileLineAndValue) {
+  const std::string good = writeLis(Case{});
+  const std::string bad = replaced(good, "F O R   S T R U C T U R E   2", "F O R   S T R U C T U R E   101");
+  const std::string path = writeCase("structure_101", bad);
+  const std::string e = errorOf([&] { readAqwaLis(path); });
+  EXPECT_TRUE(test::contains(e, path)) << e;
+  EXPECT_TRUE(test::contains(e, "line " + std::to_string(lineOf(bad, "S T R U C T U R E   101")))) << e;
+  EXPECT_TRUE(test::contains(e, "structure number 101 is more than the 100 structures")) << e;
+}
+
 // The fuzz harness's entry point (fuzz/fuzz_database_aqwa.cpp): the listing's bytes read as the
 // file is, CRLF line ends as LF, and the same messages with `name` in place of the path.
 TEST(AqwaImport, FromMemoryReadsAsFromTheFile) {

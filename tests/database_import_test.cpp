@@ -8,6 +8,7 @@
 //  * Capytaine: see capytaine_import_test.cpp (NetCDF3 and NetCDF4 written with netCDF-C).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -240,6 +241,24 @@ TEST(NemohImport, ErrorsNameFileAndLine) {
   const std::string e = errorOf([&] { importNemoh(dir); });
   EXPECT_NE(e.find("FKForce.tec', line 3"), std::string::npos) << e;
   EXPECT_NE(errorOf([&] { importNemoh(dir + "/Mesh"); }).find("neither"), std::string::npos);
+}
+
+// A body number above the bodies a database may declare (limits::kMaxDatabaseBodies = 100,
+// docs/file-formats.md "Limits"): refused by file, line and value.
+TEST(NemohImport, BodyNumberAboveTheBodyLimitNamesTheFileLineAndValue) {
+  const std::string dir = writeNemohCase(test::scratchDir("nemoh_body_limit"), false);
+  const std::string tec = dir + "/Results/RadiationCoefficients.tec";
+  std::string text = test::readFile(tec);
+  const std::string first = "Motion of body 1 in DoF 1";
+  const std::size_t at = text.find(first);
+  ASSERT_NE(at, std::string::npos);
+  text.replace(at, first.size(), "Motion of body 101 in DoF 1");
+  const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(at), '\n'));
+  test::writeFile(tec, text);
+  const std::string e = errorOf([&] { importNemoh(dir); });
+  EXPECT_NE(e.find("RadiationCoefficients.tec', line " + std::to_string(line)), std::string::npos) << e;
+  EXPECT_NE(e.find("body 101"), std::string::npos) << e;
+  EXPECT_NE(e.find("is not 1..100"), std::string::npos) << e;
 }
 
 // NEMOH with two bodies (NEMOH documentation, "Input/Output": one radiation zone per body and

@@ -91,6 +91,31 @@ TEST(GltfCheckTest, PrimitiveWithoutPositionIsRefused) {
   expectError(doc, {"mesh 0 primitive 0", "no POSITION attribute"});
 }
 
+// Every index value below POSITION's count (spec 3.7.2.1), in every mode: assimp 5.2 indexes its
+// vertex arrays with them unchecked (the fifth session's LINE_LOOP finding was one case). Two
+// ways a file gets there: a POSITION accessor shorter than the indices assume, and the fifth
+// session's mutation in TRIANGLES mode (the index view's byteOffset lost, so the indices are
+// read from the vertex floats), as JSON and as GLB.
+TEST(GltfCheckTest, IndexValuesAtOrPastThePositionCountAreRefused) {
+  json short_positions = cube();
+  short_positions["accessors"][0]["count"] = 7;  // the cube's indices use vertices 0..7
+  expectError(short_positions, {"mesh 0 primitive 0 indices", "has index 7 at element", "of accessor 1",
+                                "not below the 7 vertices of its POSITION accessor"});
+  json shifted = cube();
+  shifted["bufferViews"][1].erase("byteOffset");  // 36 uint16 from the float bytes of the vertices
+  expectError(shifted, {"mesh 0 primitive 0 indices", "of accessor 1", "not below the 8 vertices"});
+  // The same through the GLB container's binary chunk: POSITION's count cut to 7 in its JSON.
+  std::string glb = cubeGlb();
+  const std::string from = "\"count\":8", to = "\"count\":7";
+  const std::size_t at = glb.find(from);
+  ASSERT_NE(at, std::string::npos);
+  glb.replace(at, from.size(), to);
+  const std::string message = errorOf([&] { loadMeshFromMemory(glb, ".glb", "broken.glb"); });
+  EXPECT_TRUE(contains(message, "broken.glb") && contains(message, "has index 7 at element") &&
+              contains(message, "not below the 7 vertices"))
+      << message;
+}
+
 // Strips and loops need 2 indices, strips and fans of triangles 3: fewer made assimp's
 // "count - 1" / "count - 2" wrap around.
 TEST(GltfCheckTest, StripWithTooFewVerticesIsRefused) {

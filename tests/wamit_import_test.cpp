@@ -240,6 +240,21 @@ TEST(WamitImport, ErrorsNameFileLineAndValue) {
   EXPECT_NE(e.find("d.1', line 2: not a line of numbers: ' oops'"), std::string::npos) << e;
 }
 
+// A mode index above the bodies a database may declare (limits::kMaxDatabaseBodies = 100 bodies,
+// 600 modes; docs/file-formats.md "Limits"): refused by file, line and value, as 600 is not.
+TEST(WamitImport, ModeIndexAboveTheBodyLimitNamesTheFileLineAndValue) {
+  const std::string dir = test::scratchDir("wamit_mode_limit");
+  test::writeFile(dir + "/a.1", "   1.000000E+01     3     3  1.4E+00  3.0E-01\n   1.000000E+01   601     3  1.4E+00  3.0E-01\n");
+  const std::string e = errorOf([&] { loadMultiBodyDatabase(dir + "/a.1"); });
+  EXPECT_NE(e.find(dir + "/a.1', line 2"), std::string::npos) << e;
+  EXPECT_NE(e.find("mode index 601 is not 1..6B"), std::string::npos) << e;
+  EXPECT_NE(e.find("at most 100 bodies, 600 modes"), std::string::npos) << e;
+  // Mode 600 (body 100) passes the limit; what stops it is the missing modes, not the limit.
+  test::writeFile(dir + "/b.1", "   1.000000E+01     3     3  1.4E+00  3.0E-01\n   1.000000E+01   600     3  1.4E+00  3.0E-01\n");
+  const std::string e600 = errorOf([&] { loadMultiBodyDatabase(dir + "/b.1"); });
+  EXPECT_EQ(e600.find("mode index 600 is not"), std::string::npos) << e600;
+}
+
 // IPEROUT from the .out: the .out heads its results with "Wave period (sec) = T" whatever
 // IPEROUT, so a .1 whose PER column is w (2), K L = w^2 L / g (3) or the finite-depth k L (4,
 // k tanh(k h) = w^2 / g) reads back to the same frequencies as with periods (1).

@@ -17,6 +17,7 @@
 #include <sstream>
 
 #include "bhydro/error.h"
+#include "bhydro/database_limits.h"
 #include "bhydro/memory_readers.h"
 #include "bhydro/waves.h"
 #include "text_util.h"
@@ -26,9 +27,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kDeg = kPi / 180.0;
-// Structures a listing may number (the WAMIT and NEMOH readers take as many bodies): the
-// matrices are 6B x 6B per frequency, and a fuzzed "S T R U C T U R E  1910" asked for 2.3 GB.
-constexpr int kMaxAqwaStructures = 100;
 
 std::string trim(const std::string& s) {
   const auto b = s.find_first_not_of(" \t");
@@ -185,8 +183,10 @@ class LisReader {
     const std::string& line = lines_[line_];
     const std::string t = trim(line);
     if (const int s = structureNumber(line); s > 0) {
-      if (s > kMaxAqwaStructures)
-        fail("structure number " + std::to_string(s) + " is more than the " + std::to_string(kMaxAqwaStructures) +
+      // At most limits::kMaxDatabaseBodies (database_limits.h), as every database reader: the
+      // matrices are 6B x 6B per frequency, and a fuzzed "S T R U C T U R E  1910" asked for 2.3 GB.
+      if (s > limits::kMaxDatabaseBodies)
+        fail("structure number " + std::to_string(s) + " is more than the " + std::to_string(limits::kMaxDatabaseBodies) +
              " structures a listing may hold");
       structure_ = s;
       structure_count_ = std::max(structure_count_, s);

@@ -30,6 +30,7 @@
 #include "bhydro/database_io.h"
 #include "bhydro/error.h"
 #include "bhydro/memory_readers.h"
+#include "h5_util.h"
 #include "isolated_read.h"
 #include "netcdf3_header.h"
 #include "text_util.h"
@@ -61,6 +62,7 @@ class NcFile {
   NcFile(const std::string& name, const std::string& bytes) : path_(name) {
     if (bytes.empty()) throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (the file is empty)");
     checkNetcdf3Header(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), name);
+    h5::keepFreedMetadataForReuse();  // a NetCDF4 file is an HDF5 file: one cache for many reads
     const int status = nc_open_mem(name.c_str(), NC_NOWRITE, bytes.size(), const_cast<char*>(bytes.data()), &id_);
     if (status != NC_NOERR)
       throw Error("Capytaine file '" + name + "': cannot be opened as NetCDF (" + nc_strerror(status) + ")");

@@ -54,22 +54,6 @@ std::vector<std::string> components(const std::string& path) {
   return out;
 }
 
-// HDF5 keeps freed internal structures on free lists for the next file, up to a size per list:
-// 64 KB a regular list by default (HDF5 1.10.8, H5FL.c). One file's metadata cache structure
-// (H5C_t, whose 64 K-entry hash table alone is 512 KB) is larger, so every open allocated and
-// zeroed it afresh; under AddressSanitizer, whose quarantine hands out fresh pages, that and
-// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (docs/development.md,
-// "Fuzzing, sixth session"). Regular lists may now keep 2 MB each, 8 MB in all, so a process
-// that opens many files reuses one cache structure; the array and block lists (data-sized
-// blocks, which a process reading files of many sizes would accumulate) keep HDF5's defaults.
-void keepFreedMetadataForReuse() {
-  static const bool once = [] {
-    H5set_free_list_limits(8 << 20, 2 << 20, 4 << 20, 256 << 10, 16 << 20, 1 << 20);
-    return true;
-  }();
-  (void)once;
-}
-
 // File image callbacks that read the caller's bytes in place (as H5LTopen_file_image with
 // H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE does; HDF5's "File Image
 // Operations"): without them H5Pset_file_image copies the image into the property list, the
@@ -95,6 +79,22 @@ bool isHdf5File(const std::string& path) {
   char sig[8] = {};
   in.read(sig, 8);
   return in.gcount() == 8 && std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
+}
+
+// HDF5 keeps freed internal structures on free lists for the next file, up to a size per list:
+// 64 KB a regular list by default (HDF5 1.10.8, H5FL.c). One file's metadata cache structure
+// (H5C_t, whose 64 K-entry hash table alone is 512 KB) is larger, so every open allocated and
+// zeroed it afresh; under AddressSanitizer, whose quarantine hands out fresh pages, that and
+// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (docs/development.md,
+// "Fuzzing, sixth session"). Regular lists may now keep 2 MB each, 8 MB in all, so a process
+// that opens many files reuses one cache structure; the array and block lists (data-sized
+// blocks, which a process reading files of many sizes would accumulate) keep HDF5's defaults.
+void keepFreedMetadataForReuse() {
+  static const bool once = [] {
+    H5set_free_list_limits(8 << 20, 2 << 20, 4 << 20, 256 << 10, 16 << 20, 1 << 20);
+    return true;
+  }();
+  (void)once;
 }
 
 File::File(const std::string& name, const std::string& image) : path_(name) {

@@ -64,6 +64,11 @@ class File {
   ImageInPlace image_;
 };
 
+// Lets HDF5 keep the freed structures of one open file for the next (its free-list limits,
+// once a process): for readers of many files, such as the file-image readers under the fuzzer
+// (netCDF-C's NetCDF4 files go through HDF5 too). Memory held: at most 8 MB more.
+void keepFreedMetadataForReuse();
+
 // True when the file starts with the HDF5 signature (NetCDF4 files are HDF5 files).
 bool isHdf5File(const std::string& path);
 

@@ -16,14 +16,12 @@
 #include <sstream>
 
 #include "bhydro/database_io.h"
+#include "bhydro/database_limits.h"
 #include "bhydro/error.h"
 #include "text_util.h"
 
 namespace bhydro {
 namespace {
-
-// Bodies a NEMOH folder may describe (its zone titles' "body <n>"); WAMIT's reader allows the same.
-constexpr int kMaxNemohBodies = 100;
 
 
 namespace fs = std::filesystem;
@@ -227,11 +225,11 @@ MultiBodyDatabase readNemoh(const std::string& dir, const NemohOptions& o) {
     if (!numberAfter(z.title, "dof", dof)) failAt(frad, z.line, "zone title without 'DoF <n>': '" + z.title + "'");
     numberAfter(z.title, "body", body);
     // Both checked as numbers before they become ints: a fuzzed "body 1766944015" made 6 b
-    // overflow (the fifth session's fuzz finding). At most kMaxNemohBodies bodies, as the WAMIT
-    // reader's 600 modes.
+    // overflow (the fifth session's fuzz finding). At most limits::kMaxDatabaseBodies bodies
+    // (database_limits.h), as every database reader.
     if (!(dof >= 0.5 && dof < 6.5)) failAt(frad, z.line, "DoF " + std::to_string(dof) + " is not 1..6");
-    if (!(body >= 0.5 && body < kMaxNemohBodies + 0.5))
-      failAt(frad, z.line, "body " + std::to_string(body) + " is not 1.." + std::to_string(kMaxNemohBodies));
+    if (!(body >= 0.5 && body < limits::kMaxDatabaseBodies + 0.5))
+      failAt(frad, z.line, "body " + std::to_string(body) + " is not 1.." + std::to_string(limits::kMaxDatabaseBodies));
     const int j = static_cast<int>(std::lround(dof)) - 1, b = static_cast<int>(std::lround(body)) - 1;
     bodies_in_file = std::max(bodies_in_file, b + 1);
     for (const auto& [line, v] : z.rows) {

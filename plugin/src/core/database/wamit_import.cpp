@@ -20,6 +20,7 @@
 #include <sstream>
 
 #include "bhydro/database_io.h"
+#include "bhydro/database_limits.h"
 #include "bhydro/error.h"
 #include "bhydro/waves.h"
 #include "text_util.h"
@@ -236,12 +237,16 @@ struct Run {
 
 // Mode index 1..6B -> 0..6B-1 (growing `modes` as it goes).
 int modeIndex(double v, const std::string& file, std::size_t line, int& modes) {
-  // The range first: lround of a number beyond long is unspecified.
-  if (!(v >= 0.5 && v < 600.5))
-    failAt(file, line, "mode index " + show(v) + " is not 1..6B (B bodies, 6 rigid-body modes each)");
+  // The range first: lround of a number beyond long is unspecified. At most
+  // limits::kMaxDatabaseModes (6 per body, database_limits.h), as every database reader.
+  auto refuse = [&] {
+    failAt(file, line, "mode index " + show(v) + " is not 1..6B (B bodies, 6 rigid-body modes each; at most " +
+                           std::to_string(limits::kMaxDatabaseBodies) + " bodies, " +
+                           std::to_string(limits::kMaxDatabaseModes) + " modes)");
+  };
+  if (!(v >= 0.5 && v < limits::kMaxDatabaseModes + 0.5)) refuse();
   const int i = static_cast<int>(std::lround(v));
-  if (std::abs(v - i) > 1e-9 || i < 1 || i > 600)
-    failAt(file, line, "mode index " + show(v) + " is not 1..6B (B bodies, 6 rigid-body modes each)");
+  if (std::abs(v - i) > 1e-9 || i < 1 || i > limits::kMaxDatabaseModes) refuse();
   modes = std::max(modes, i);
   return i - 1;
 }

@@ -10,7 +10,9 @@
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -48,11 +50,33 @@ double dataUriBytes(const std::string& uri) {
   return std::floor(double(chars) * 3.0 / 4.0);
 }
 
+// The bytes of a data: URI: base64 decoded (RFC 4648, characters outside the alphabet skipped,
+// as dataUriBytes counts them), or the raw text after the comma without ";base64".
+std::string dataUriData(const std::string& uri) {
+  const std::size_t comma = uri.find(',');
+  if (comma == std::string::npos) return "";
+  if (uri.rfind(";base64", comma) == std::string::npos) return uri.substr(comma + 1);
+  static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  out.reserve((uri.size() - comma) * 3 / 4);
+  unsigned acc = 0;
+  int bits = 0;
+  for (std::size_t i = comma + 1; i < uri.size(); ++i) {
+    const std::size_t v = alphabet.find(uri[i]);
+    if (v == std::string::npos) continue;
+    acc = ((acc << 6) | unsigned(v)) & 0xffffffu;
+    bits += 6;
+    if (bits >= 8) bits -= 8, out.push_back(char((acc >> bits) & 0xff));
+  }
+  return out;
+}
+
 class GltfChecker {
  public:
   GltfChecker(const std::string& name, const std::string& directory) : name_(name), directory_(directory) {}
 
   void check(const std::string& bytes) {
+    bytes_ = &bytes;
     std::string text = bytes;
     readContainer(bytes, text);
     json doc;
@@ -92,6 +116,7 @@ class GltfChecker {
         fail("is a binary glTF 1.0 whose content length " + std::to_string(content) + " exceeds the file");
       text = bytes.substr(20, content);
       bin_bytes_ = double(length) - 20.0 - double(content);
+      bin_at_ = 20 + std::size_t(content);
       has_bin_ = true;
       return;
     }
@@ -109,6 +134,7 @@ class GltfChecker {
         if (bin_at + 8.0 + double(bin_length) > double(length))
           fail("is a binary glTF whose BIN chunk of " + std::to_string(bin_length) + " bytes runs past the file");
         bin_bytes_ = bin_length;
+        bin_at_ = std::size_t(bin_at) + 8;
         has_bin_ = true;
       }
     }
@@ -178,11 +204,13 @@ class GltfChecker {
       if (uri == buffer->end() || id == "binary_glTF") {
         if (!has_bin_) failAt(what, "has no uri and the file has no binary chunk");
         available = bin_bytes_, holder = "the binary chunk";
+        buffer_source_[id] = {BufferSource::kBinaryChunk, ""};
       } else {
         if (!uri->is_string()) failAt(what, "has a uri that is not a string");
         const std::string u = uri->get<std::string>();
         if (u.rfind("data:", 0) == 0) {
           available = dataUriBytes(u), holder = "its data URI";
+          buffer_source_[id] = {BufferSource::kDataUri, u};
         } else {
           if (directory_.empty())
             failAt(what, "is the side file '" + u.substr(0, 80) + "', which a mesh read from memory cannot have");
@@ -191,6 +219,7 @@ class GltfChecker {
           if (!std::filesystem::is_regular_file(side, ec))
             failAt(what, "is the side file '" + side.string() + "', which is not found");
           available = double(std::filesystem::file_size(side, ec)), holder = "the side file '" + side.string() + "'";
+          buffer_source_[id] = {BufferSource::kSideFile, side.string()};
         }
       }
       if (length > available)
@@ -214,6 +243,8 @@ class GltfChecker {
         failAt(what, "has byteStride " + show(stride) + ", outside 4..252");
       view_bytes_[id] = length;
       view_stride_[id] = stride;
+      view_buffer_[id] = buffer;
+      view_offset_[id] = offset;
     }
   }
 
@@ -352,8 +383,69 @@ class GltfChecker {
         if (mode == 2.0 && primitive.find("indices") != primitive.end())
           failAt(what, "is an indexed LINE_LOOP (mode 2), which assimp 5.2 cannot read safely; a hull needs "
                        "triangles (mode 4, 5 or 6)");
+        // Every index below POSITION's count (spec 3.7.2.1: indices "MUST NOT" reference a vertex
+        // beyond the attribute accessors' count): assimp 5.2 indexes its vertex arrays with them
+        // unchecked in every mode (the LINE_LOOP above was one case of it).
+        if (primitive.find("indices") != primitive.end())
+          checkIndexValues(reference(primitive["indices"], byId("accessors"), what + " indices", "accessor"), vertices,
+                           what);
       }
     }
+  }
+
+  // The bytes of a buffer (checked by checkBuffers to hold its byteLength), decoded once.
+  const std::string& bufferData(const std::string& id) {
+    const auto cached = buffer_data_.find(id);
+    if (cached != buffer_data_.end()) return cached->second;
+    const auto& [kind, where] = buffer_source_[id];
+    std::string data;
+    if (kind == BufferSource::kBinaryChunk) {
+      data = bytes_->substr(bin_at_, std::size_t(bin_bytes_));
+    } else if (kind == BufferSource::kDataUri) {
+      data = dataUriData(where);
+    } else {
+      std::ifstream in(where, std::ios::binary);
+      data.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    }
+    return buffer_data_[id] = std::move(data);
+  }
+
+  // Reads `n` unsigned little-endian indices of `component` type (5121, 5123, 5125) from the
+  // bufferView named by `object`, at its byteOffset with the view's stride, and refuses the
+  // first one that is not below `vertices`. The ranges were checked by checkRange.
+  void checkIndicesIn(const json& object, double n, double component, double vertices, const std::string& what,
+                      const std::string& accessor) {
+    const std::string view = reference(object["bufferView"], byId("bufferViews"), what + " 'bufferView'", "bufferView");
+    const std::string& data = bufferData(view_buffer_[view]);
+    const double size = componentBytes(component);
+    const double stride = view_stride_[view] > 0.0 ? view_stride_[view] : size;
+    const double start = view_offset_[view] + count(object, "byteOffset", 0.0, what);
+    for (double i = 0; i < n; ++i) {
+      const double at = start + i * stride;
+      if (at + size > double(data.size()))
+        failAt(what, "needs index bytes up to " + show(at + size) + ", past the " + show(double(data.size())) +
+                         " bytes its buffer holds");
+      std::uint32_t value = 0;
+      for (int b = int(size) - 1; b >= 0; --b) value = (value << 8) | static_cast<unsigned char>(data[std::size_t(at) + b]);
+      if (double(value) >= vertices)
+        failAt(what, "has index " + std::to_string(value) + " at element " + show(i) + " of accessor " + accessor +
+                         ", not below the " + show(vertices) + " vertices of its POSITION accessor");
+    }
+  }
+
+  void checkIndexValues(const std::string& accessor_id, double vertices, const std::string& what) {
+    const json& accessor = *byId("accessors").at(accessor_id);
+    const std::string where = what + " indices";
+    const double n = accessor_count_[accessor_id], component = accessor_component_[accessor_id];
+    if (accessor.find("bufferView") != accessor.end())
+      checkIndicesIn(accessor, n, component, vertices, where, accessor_id);
+    else if (n > 0.0 && vertices < 1.0)  // no bufferView: every index is 0 (spec 3.6.2.3)
+      failAt(where, "has index 0 at element 0 of accessor " + accessor_id + ", not below the 0 vertices of its POSITION accessor");
+    // Sparse substitutes: their values are indices too (same componentType as the accessor).
+    const auto sparse = accessor.find("sparse");
+    if (sparse != accessor.end())
+      checkIndicesIn((*sparse)["values"], count(*sparse, "count", -1.0, where + " sparse"), component, vertices,
+                     where + " sparse values", accessor_id);
   }
 
   // Every attribute an accessor as long as POSITION (spec 3.7.2.1: "All attribute accessors
@@ -424,11 +516,21 @@ class GltfChecker {
     if (scene != doc_->end()) reference(*scene, byId("scenes"), "'scene'", "scene");
   }
 
+  struct BufferSource {
+    enum Kind { kBinaryChunk, kDataUri, kSideFile } kind = kBinaryChunk;
+    std::string where;  // the data: URI or the side file's path
+  };
+
   const std::string& name_;
   const std::string& directory_;
+  const std::string* bytes_ = nullptr;
   const json* doc_ = nullptr;
   bool has_bin_ = false;
   double bin_bytes_ = 0.0;
+  std::size_t bin_at_ = 0;  // where the binary chunk's data start in bytes_
+  std::map<std::string, BufferSource> buffer_source_;
+  std::map<std::string, std::string> buffer_data_, view_buffer_;
+  std::map<std::string, double> view_offset_;
   std::map<std::string, double> buffer_bytes_, view_bytes_, view_stride_, accessor_count_, accessor_component_;
   std::map<std::string, std::string> accessor_type_;
   std::map<std::string, std::map<std::string, const json*>> ids_;
