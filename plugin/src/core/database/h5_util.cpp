@@ -85,8 +85,9 @@ bool isHdf5File(const std::string& path) {
 // 64 KB a regular list by default (HDF5 1.10.8, H5FL.c). One file's metadata cache structure
 // (H5C_t, whose 64 K-entry hash table alone is 512 KB) is larger, so every open allocated and
 // zeroed it afresh; under AddressSanitizer, whose quarantine hands out fresh pages, that and
-// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (docs/development.md,
-// "Fuzzing, sixth session"). Regular lists may now keep 2 MB each, 8 MB in all, so a process
+// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (perf; the sixth
+// session's rows of the fuzz table in docs/development.md). Regular lists may now keep 2 MB
+// each, 8 MB in all, so a process
 // that opens many files reuses one cache structure; the array and block lists (data-sized
 // blocks, which a process reading files of many sizes would accumulate) keep HDF5's defaults.
 void keepFreedMetadataForReuse() {
