@@ -94,6 +94,21 @@ TEST(FuzzRegressionTest, CorruptBemioFileIsAnErrorWithoutLeak) {
   EXPECT_TRUE(contains(errorOf([&] { loadMultiBodyDatabase(path); }), path));
 }
 
+// fuzz_database_bemio (sixth session, in this process through readBemioFromMemory): a BEMIO file
+// whose /simulation_parameters/rho has a float datatype of 1 929 379 848 bytes an element; for
+// the one value, H5Dread allocated a conversion buffer of that size (libFuzzer's out-of-memory,
+// reported as a timeout under load). A numeric type must be 1..16 bytes an element before
+// anything is read, from memory and from the file alike.
+TEST(FuzzRegressionTest, BemioNumericTypeOfGigabytesIsAnErrorBeforeTheRead) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_bemio_float_type_size_oom.h5");
+  for (const std::string& message : {errorOf([&] { readBemioFromMemory(test::readFile(path), path); }),
+                                     errorOf([&] { loadDatabaseBemio(path); })}) {
+    EXPECT_TRUE(contains(message, path)) << message;
+    EXPECT_TRUE(contains(message, "/simulation_parameters/rho")) << message;
+    EXPECT_TRUE(contains(message, "numeric type of 1929379848 bytes an element, not 1..16")) << message;
+  }
+}
+
 // fuzz_database_capytaine: a NetCDF4 file whose DIMENSION_LIST attribute points past its global
 // heap; netCDF-C 4.9.0's nc_open reads it through HDF5, which reads out of bounds (SEGV in
 // H5HG_read under H5DSget_num_scales; a leak instead, depending on the memory layout). The

@@ -45,6 +45,21 @@ void checkCount(const File& f, const std::string& dataset, hssize_t n) {
                         std::to_string(kMaxDatasetValues) + " (the file is malformed)");
 }
 
+// A numeric type of 1 to 16 bytes an element (HDF5's integers are 1-8, its floats 2-16: long
+// double). A corrupt datatype message claimed 1 929 379 848 bytes for one float, and H5Dread
+// allocated a conversion buffer of that size for a scalar (fuzz/fuzz_database_bemio, sixth
+// session: out-of-memory; tests/fuzz_regression_test.cpp).
+constexpr std::size_t kMaxNumericBytes = 16;
+
+void checkNumericType(const File& f, const std::string& where, hid_t type) {
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) f.fail(where, "is not numeric");
+  const std::size_t bytes = H5Tget_size(type);
+  if (bytes == 0 || bytes > kMaxNumericBytes)
+    f.fail(where, "has a numeric type of " + std::to_string(bytes) + " bytes an element, not 1.." +
+                      std::to_string(kMaxNumericBytes) + " (the file is malformed)");
+}
+
 std::vector<std::string> components(const std::string& path) {
   std::vector<std::string> out;
   std::stringstream s(path);
@@ -227,8 +242,7 @@ std::vector<double> File::readDoubles(const std::string& dataset, std::vector<hs
   Handle d(H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT), H5Dclose);
   if (d.id < 0) fail(dataset, "cannot open (not a dataset?)");
   Handle t(H5Dget_type(d.id), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(t.id);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(dataset, "is not numeric");
+  checkNumericType(*this, dataset, t.id);
   Handle space(H5Dget_space(d.id), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.id);
   std::vector<hsize_t> shape(rank > 0 ? rank : 0);
@@ -300,8 +314,7 @@ double File::readDoubleAttribute(const std::string& object_path, const std::stri
   Handle space(H5Aget_space(a.id), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.id) != 1) fail(object_path, "attribute '" + name + "' is not a scalar");
   Handle t(H5Aget_type(a.id), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(t.id);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(object_path, "attribute '" + name + "' is not numeric");
+  checkNumericType(*this, object_path + "' attribute '" + name, t.id);
   double v = 0;
   if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &v) < 0) fail(object_path, "cannot read attribute '" + name + "'");
   return v;
