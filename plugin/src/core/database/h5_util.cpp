@@ -45,6 +45,21 @@ void checkCount(const File& f, const std::string& dataset, hssize_t n) {
                         std::to_string(kMaxDatasetValues) + " (the file is malformed)");
 }
 
+// A numeric type of 1 to 16 bytes an element (HDF5's integers are 1-8, its floats 2-16: long
+// double). A corrupt datatype message claimed 1 929 379 848 bytes for one float, and H5Dread
+// allocated a conversion buffer of that size for a scalar (fuzz/fuzz_database_bemio, sixth
+// session: out-of-memory; tests/fuzz_regression_test.cpp).
+constexpr std::size_t kMaxNumericBytes = 16;
+
+void checkNumericType(const File& f, const std::string& where, hid_t type) {
+  const H5T_class_t cls = H5Tget_class(type);
+  if (cls != H5T_FLOAT && cls != H5T_INTEGER) f.fail(where, "is not numeric");
+  const std::size_t bytes = H5Tget_size(type);
+  if (bytes == 0 || bytes > kMaxNumericBytes)
+    f.fail(where, "has a numeric type of " + std::to_string(bytes) + " bytes an element, not 1.." +
+                      std::to_string(kMaxNumericBytes) + " (the file is malformed)");
+}
+
 std::vector<std::string> components(const std::string& path) {
   std::vector<std::string> out;
   std::stringstream s(path);
@@ -53,6 +68,24 @@ std::vector<std::string> components(const std::string& path) {
     if (!part.empty()) out.push_back(part);
   return out;
 }
+
+// File image callbacks that read the caller's bytes in place (as H5LTopen_file_image with
+// H5LT_FILE_IMAGE_DONT_COPY | H5LT_FILE_IMAGE_DONT_RELEASE does; HDF5's "File Image
+// Operations"): without them H5Pset_file_image copies the image into the property list, the
+// property list's copy at H5Fopen copies it again and the core driver a third time. The file
+// is opened read-only, so the library never writes to or resizes the buffer; `udata` is the
+// File's ImageInPlace, and every "allocation" of the image's size is that buffer.
+void* imageMalloc(std::size_t size, H5FD_file_image_op_t, void* udata) {
+  const auto* image = static_cast<const File::ImageInPlace*>(udata);
+  return size == image->size ? const_cast<char*>(image->data) : nullptr;
+}
+void* imageMemcpy(void* dest, const void* src, std::size_t, H5FD_file_image_op_t, void*) {
+  return dest == src ? dest : nullptr;  // every copy is of the buffer onto itself
+}
+void* imageRealloc(void*, std::size_t, H5FD_file_image_op_t, void*) { return nullptr; }  // read-only
+herr_t imageFree(void*, H5FD_file_image_op_t, void*) { return 0; }  // the caller's bytes
+void* udataCopy(void* udata) { return udata; }
+herr_t udataFree(void*) { return 0; }
 
 }  // namespace
 
@@ -63,13 +96,34 @@ bool isHdf5File(const std::string& path) {
   return in.gcount() == 8 && std::memcmp(sig, "\x89HDF\r\n\x1a\n", 8) == 0;
 }
 
+// HDF5 keeps freed internal structures on free lists for the next file, up to a size per list:
+// 64 KB a regular list by default (HDF5 1.10.8, H5FL.c). One file's metadata cache structure
+// (H5C_t, whose 64 K-entry hash table alone is 512 KB) is larger, so every open allocated and
+// zeroed it afresh; under AddressSanitizer, whose quarantine hands out fresh pages, that and
+// its page faults nearly doubled an execution of fuzz/fuzz_database_bemio (perf; the sixth
+// session's rows of the fuzz table in docs/development.md). Regular lists may now keep 2 MB
+// each, 8 MB in all, so a process
+// that opens many files reuses one cache structure; the array and block lists (data-sized
+// blocks, which a process reading files of many sizes would accumulate) keep HDF5's defaults.
+void keepFreedMetadataForReuse() {
+  static const bool once = [] {
+    H5set_free_list_limits(8 << 20, 2 << 20, 4 << 20, 256 << 10, 16 << 20, 1 << 20);
+    return true;
+  }();
+  (void)once;
+}
+
 File::File(const std::string& name, const std::string& image) : path_(name) {
   QuietErrors quiet;
   if (image.size() < 8 || std::memcmp(image.data(), "\x89HDF\r\n\x1a\n", 8) != 0)
     throw Error("'" + name + "' is not an HDF5 file (no HDF5 signature)");
+  keepFreedMetadataForReuse();
   const Handle fapl(H5Pcreate(H5P_FILE_ACCESS), H5Pclose);
-  // No backing store: the image is never written back to a file of that name.
-  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 64 * 1024, 0) < 0 ||
+  image_ = {image.data(), image.size()};
+  H5FD_file_image_callbacks_t callbacks{imageMalloc, imageMemcpy, imageRealloc, imageFree, udataCopy, udataFree, &image_};
+  // No backing store: the image is never written back to a file of that name. The callbacks
+  // go before the image (HDF5 refuses them after it).
+  if (fapl.id < 0 || H5Pset_fapl_core(fapl.id, 64 * 1024, 0) < 0 || H5Pset_file_image_callbacks(fapl.id, &callbacks) < 0 ||
       H5Pset_file_image(fapl.id, const_cast<char*>(image.data()), image.size()) < 0)
     throw Error("cannot open HDF5 file '" + name + "' from memory (file image)");
   // The core driver refuses a name that exists on disk ("file already exists") and takes two
@@ -188,8 +242,7 @@ std::vector<double> File::readDoubles(const std::string& dataset, std::vector<hs
   Handle d(H5Dopen2(id_, dataset.c_str(), H5P_DEFAULT), H5Dclose);
   if (d.id < 0) fail(dataset, "cannot open (not a dataset?)");
   Handle t(H5Dget_type(d.id), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(t.id);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(dataset, "is not numeric");
+  checkNumericType(*this, dataset, t.id);
   Handle space(H5Dget_space(d.id), H5Sclose);
   const int rank = H5Sget_simple_extent_ndims(space.id);
   std::vector<hsize_t> shape(rank > 0 ? rank : 0);
@@ -261,8 +314,7 @@ double File::readDoubleAttribute(const std::string& object_path, const std::stri
   Handle space(H5Aget_space(a.id), H5Sclose);
   if (H5Sget_simple_extent_npoints(space.id) != 1) fail(object_path, "attribute '" + name + "' is not a scalar");
   Handle t(H5Aget_type(a.id), H5Tclose);
-  const H5T_class_t cls = H5Tget_class(t.id);
-  if (cls != H5T_FLOAT && cls != H5T_INTEGER) fail(object_path, "attribute '" + name + "' is not numeric");
+  checkNumericType(*this, object_path + "' attribute '" + name, t.id);
   double v = 0;
   if (H5Aread(a.id, H5T_NATIVE_DOUBLE, &v) < 0) fail(object_path, "cannot read attribute '" + name + "'");
   return v;
