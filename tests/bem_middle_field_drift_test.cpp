@@ -204,6 +204,49 @@ TEST(bemMiddleFieldDrift, YawMomentOfAnAsymmetricBody) {
   }
 }
 
+// Issue 12's yaw check for the near field: a smooth asymmetric body, half a spheroid (semi-axes
+// 2, 1 and 0.6 m: the sphere generator's n_lat 20 scaled, 912 immersed panels) turned 0.5 rad in
+// yaw, G 0.1 m below the waterline, in waves from 0.7 rad: the near field's (pressure integration)
+// M_z against Newman's far-field M_z, fixed and freely floating. The box of the test above has
+// sharp edges, where the near field needs graded panels (sec. 8.2: its uniform 12 x 6 x 4 mesh
+// leaves M_z 35 % off), so a smooth hull. Measured M_z (near, far; N m per m^2): fixed -583.4,
+// -581.6 (0.3 %) and -656.0, -661.5 (0.8 %) at KL/2 = 0.6 and 1; floating 50.7, 45.8 (0.8 % of
+// the fixed body's moment: the floating body follows these waves and its moment is small) and
+// -996.5, -1014.0 (1.7 %); on 600 panels 1.4 % and 2.7 %. Forces: fixed 0.6 and 1.2 %, floating
+// 4.0 % at KL/2 = 1 (first order in the panel size, as the floating hemisphere's in
+// bem_near_field_drift_test).
+TEST(bemMiddleFieldDrift, NearFieldYawMomentOfAnAsymmetricSmoothBody) {
+  TriangleMesh hull = makeSphere(1.0, 20, 48);
+  const double a = 0.5, ca = std::cos(a), sa = std::sin(a);
+  for (Vec3& v : hull.vertices) {
+    const Vec3 s(2.0 * v.x(), v.y(), 0.6 * v.z());
+    v = Vec3(ca * s.x() - sa * s.y(), sa * s.x() + ca * s.y(), s.z());
+  }
+  const FloatingBody body = floatingBody(hull, Vec3(0.0, 0.0, -0.1), 0.6);
+  const BemSolver& solver = body.solver;
+  const NearFieldDrift nf(solver);
+  for (double kl : {0.6, 1.0}) {  // K times the half length
+    const double w = std::sqrt(kl * kG);
+    const FrequencyResult r = solver.solveFrequency(w, {0.7});
+    const PanelVelocities v = panelVelocities(solver, nf.gradient(), r);
+    double fixed_mz = 0.0;
+    for (bool floating : {false, true}) {
+      const std::vector<CVec6> xi = floating ? floatingMotions(r, body.mass, body.stiffness) : std::vector<CVec6>(1, CVec6::Zero());
+      const double far_mz = farFieldYawDrift(solver, r, xi)[0];
+      const Eigen::Vector2d far_f = solver.farFieldDrift(r, xi)[0];
+      // F1 = M x'' of the free body (no external force), for the near field's rotation term.
+      const Vec6 near = nf.drift(r, v, 0, xi[0], (-w * w * body.mass).cast<Complex>() * xi[0]).total();
+      if (!floating) fixed_mz = far_mz;
+      std::cout << (floating ? "floating" : "fixed") << " half spheroid KL/2 " << kl << ": far (" << far_f.transpose()
+                << ", " << far_mz << "), near (" << near[0] << ", " << near[1] << ", " << near[5] << ") N m per m^2\n";
+      EXPECT_GT(std::abs(far_mz), 0.05 * far_f.norm()) << "the moment is not negligible";
+      EXPECT_LT(std::abs(near[5] - far_mz), 0.03 * std::max(std::abs(far_mz), std::abs(fixed_mz)))
+          << kl << " floating " << floating;
+      EXPECT_LT((near.head<2>() - far_f).norm(), (floating ? 0.08 : 0.03) * far_f.norm()) << kl << " floating " << floating;
+    }
+  }
+}
+
 // Grading towards the bilge (CylinderSpec::grading) at the same panel count: the near-field drift
 // of the fixed cylinder R = T = 1 at kR = 0.5, where the bilge's singular velocity spoils it, comes
 // closer to the far field (and to the middle field, which does not need it). Measured (32 around,

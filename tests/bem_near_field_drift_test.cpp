@@ -166,6 +166,45 @@ TEST(bemNearFieldDrift, DatabaseHasAllComponents) {
   EXPECT_NEAR(db.drift_near_field[1][0][1], db.drift_near_field[0][0][0], 0.02 * db.drift_near_field[0][0][0]);
 }
 
+namespace {
+
+// Near - far and middle - far over the far field, F_x, of a floating vertical cylinder at the
+// panel solver's RAOs in head seas: G at kg above the keel, pitch and roll gyration `gyration`,
+// a surge spring (N/m) and the linear damping of the moving-body scene tests.
+struct FieldDifferences {
+  double near, middle;
+};
+std::vector<FieldDifferences> floatingCylinderDifferences(const CylinderSpec& s, double kg, double gyration,
+                                                          double spring, const std::vector<double>& kr) {
+  const TriangleMesh mesh = makeVerticalCylinder(s);
+  const Vec3 cg(0, 0, -s.draft + kg);
+  const Hydrostatics h = computeHydrostatics(mesh, cg);
+  const double mass = kDefaultDensity * h.volume, i55 = mass * gyration * gyration;
+  bem::BemOptions o;
+  o.reference_point = cg;
+  for (double k : kr) o.omega.push_back(std::sqrt(kDefaultGravity * k / s.radius));
+  o.heading = {0.0};
+  o.compute_limits = false;
+  o.middle_field = true;
+  o.mass.topLeftCorner<3, 3>() = mass * Mat3::Identity();
+  o.mass.bottomRightCorner<3, 3>() = Vec3(i55, i55, 0.5 * mass * s.radius * s.radius).asDiagonal();
+  o.extra_stiffness(0, 0) = spring;
+  o.extra_damping = Mat6(test::floatingBodyDamping(spring, mass, i55, h.stiffness(2, 2), h.stiffness(4, 4)).asDiagonal());
+  const HydroDatabase db = bem::solveHydroDatabase(mesh, o);
+  std::vector<FieldDifferences> out;
+  for (std::size_t j = 0; j < kr.size(); ++j) {
+    const double far = db.drift_far_field[0][j][0];
+    out.push_back({(db.drift_near_field[0][j][0] - far) / far, (db.drift_middle_field[0][j][0] - far) / far});
+    std::cout << s.side_submerged << " side rows, " << s.bottom_rings << " keel rings, grading " << s.grading << ", "
+              << immersedMesh(mesh).triangles.size() << " immersed triangles, kR " << kr[j] << ": far "
+              << far / (kDefaultDensity * kDefaultGravity * s.radius) << " rho g A^2 R, near - far "
+              << 100 * out.back().near << " %, middle - far " << 100 * out.back().middle << " %\n";
+  }
+  return out;
+}
+
+}  // namespace
+
 // The floating seed cylinder 1 (the moving-body scene test's spring and damping) on meshes
 // graded towards the bilge, where the velocity is singular: with the edge panels' singular fit
 // and quadrature (bem_edge_velocity.h; docs/theory-bem.md, sec. 8.2, "Sharp edges") the near
@@ -181,32 +220,12 @@ TEST(bemNearFieldDrift, GradingTowardsTheBilgeConvergesTheFloatingCylinder) {
     s.grading = 1.0;
     s.side_above = 2;
     s.deck_rings = 3;
-    const TriangleMesh mesh = makeVerticalCylinder(s);
-    const Vec3 cg(0, 0, -1.0 + 0.485);
-    const Hydrostatics h = computeHydrostatics(mesh, cg);
-    const double mass = kDefaultDensity * h.volume, i55 = mass * 0.742 * 0.742, spring = 100.0;
-    bem::BemOptions o;
-    o.reference_point = cg;
-    for (double k : kr) o.omega.push_back(std::sqrt(kDefaultGravity * k));
-    o.heading = {0.0};
-    o.compute_limits = false;
-    o.middle_field = true;
-    o.mass.topLeftCorner<3, 3>() = mass * Mat3::Identity();
-    o.mass.bottomRightCorner<3, 3>() = Vec3(i55, i55, 0.5 * mass).asDiagonal();
-    o.extra_stiffness(0, 0) = spring;
-    o.extra_damping = Mat6(test::floatingBodyDamping(spring, mass, i55, h.stiffness(2, 2), h.stiffness(4, 4)).asDiagonal());
-    const HydroDatabase db = bem::solveHydroDatabase(mesh, o);
-    std::vector<double> out;
-    for (std::size_t j = 0; j < kr.size(); ++j) {
-      const double far = db.drift_far_field[0][j][0];
-      const double near_diff = (db.drift_near_field[0][j][0] - far) / far;
-      const double middle_diff = (db.drift_middle_field[0][j][0] - far) / far;
-      std::cout << rows << " rows graded, kR " << kr[j] << ": near - far " << 100 * near_diff << " %, middle - far "
-                << 100 * middle_diff << " %\n";
-      EXPECT_LT(std::abs(middle_diff), 0.005);
-      out.push_back(near_diff);
+    std::vector<double> near;
+    for (const FieldDifferences& d : floatingCylinderDifferences(s, 0.485, 0.742, 100.0, kr)) {
+      EXPECT_LT(std::abs(d.middle), 0.005);
+      near.push_back(d.near);
     }
-    return out;
+    return near;
   };
   const std::vector<double> fine = differences(16, {0.6, 1.25}), coarse = differences(5, {0.6});
   for (double d : fine) EXPECT_LT(std::abs(d), 0.03) << "issue 12: near within 3 % of far";

@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "bhydro/bem_middle_field_drift.h"
@@ -29,7 +30,32 @@ struct SeedCylinder {
   int id;
   double radius, draft, kg, gyration, surge_spring;
   const char* database_stem = nullptr;  // file of its panel solution; default seed_cylinder_<id>
-  TriangleMesh mesh() const { return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2(); }
+  // The seed paper's uniform mesh (makeSeedCylinder1/2), or this one (the scene's `cylinder`
+  // generator): graded towards the bilge for the drift (docs/theory-bem.md, sec. 8.2).
+  std::optional<CylinderSpec> graded = std::nullopt;
+  TriangleMesh mesh() const {
+    if (graded) return makeVerticalCylinder(*graded);
+    return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2();
+  }
+  // The scene's mesh object of the same mesh.
+  std::string meshJson() const {
+    if (!graded) return R"({"generator": "seed_cylinder_)" + std::to_string(id) + R"("})";
+    const CylinderSpec& g = *graded;
+    std::ostringstream s;
+    s << R"({"generator": "cylinder")";
+    for (const auto& [key, value] :
+         std::vector<std::pair<const char*, double>>{{"radius", g.radius},
+                                                     {"draft", g.draft},
+                                                     {"freeboard", g.freeboard},
+                                                     {"circumferential", g.circumferential},
+                                                     {"side_submerged", g.side_submerged},
+                                                     {"side_above", g.side_above},
+                                                     {"bottom_rings", g.bottom_rings},
+                                                     {"deck_rings", g.deck_rings},
+                                                     {"grading", g.grading}})
+      s << R"(, ")" << key << R"(": )" << value;
+    return s.str() + "}";
+  }
   Vec3 cg() const { return Vec3(0, 0, -draft + kg); }
 };
 const SeedCylinder kCylinder1{1, 1.0, 1.0, 0.485, 0.742, 100.0};
@@ -38,6 +64,19 @@ const SeedCylinder kCylinder2{2, 4.0, 7.9, 3.60, 4.0, 0.0};
 // its 400 t and A11), for its drift (fig06_drift_both_cylinders): free in surge it drifts, and
 // the trend of its surge leaks into the first harmonics the far field is evaluated at.
 const SeedCylinder kCylinder2Moored{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored"};
+
+// The seed's panels around, rows and rings graded towards the bilge (CylinderSpec::grading 1),
+// for Fig. 6: the bilge's singular velocity needs them for the near field and the time domain
+// (docs/theory-bem.md, sec. 8.2: cylinder 1's near field within 3 % of the far field for
+// kR 0.2-1.25 on 16 graded rows, 68 % off at kR 0.6 on the seed's uniform mesh).
+CylinderSpec gradedCylinder(double radius, double draft, double freeboard, int around, int side_rows, int keel_rings) {
+  // radius, draft, freeboard, around, rows below and above the waterline, keel and deck rings, grading
+  return CylinderSpec{radius, draft, freeboard, around, side_rows, 2, keel_rings, 3, 1.0};
+}
+const SeedCylinder kCylinder1Graded{1, 1.0, 1.0, 0.485, 0.742, 100.0, "seed_cylinder_1_graded",
+                                    gradedCylinder(1.0, 1.0, 0.5, 32, 16, 16)};
+const SeedCylinder kCylinder2MooredGraded{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored_graded",
+                                          gradedCylinder(4.0, 7.9, 2.0, 32, 16, 10)};
 
 struct Prepared {
   std::string database_path;
@@ -71,7 +110,7 @@ Vec6 viscousDamping(const SeedCylinder& c, double mass, double i55, double c33, 
 // Panel solution of a cylinder on a grid that contains the case frequencies and reaches high
 // enough for the retardation kernel; written to the output directory for the scenes.
 Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, const Options& o,
-                 bool with_velocities = false) {
+                 bool with_velocities = false, bool middle_field = false) {
   Prepared p;
   const TriangleMesh mesh = c.mesh();
   const Hydrostatics h = computeHydrostatics(mesh, c.cg());
@@ -102,6 +141,7 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
   b.mass.bottomRightCorner<3, 3>() = p.inertia;
   b.extra_stiffness(0, 0) = c.surge_spring;
   b.source = "seed cylinder " + std::to_string(c.id);
+  b.middle_field = middle_field;  // drift_middle_field at the RAOs
   {
     // The damping needs A11 and A55: one low-frequency solve first.
     bem::BemOptions first = b;
@@ -130,7 +170,7 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
 // radiation velocities added to the quadratic pressure; needs p.velocities).
 SceneDef cylinderScene(const SeedCylinder& c, const Prepared& p, const std::string& quadratic_velocity = "incident") {
   std::ostringstream s;
-  s << R"({"bodies": [{"name": "cylinder", "mesh": {"generator": "seed_cylinder_)" << c.id << R"("}, "mass": )" << p.mass
+  s << R"({"bodies": [{"name": "cylinder", "mesh": )" << c.meshJson() << R"(, "mass": )" << p.mass
     << R"(, "cg": [0, 0, )" << c.cg().z() << R"(], "inertia": [)" << p.inertia(0, 0) << ", " << p.inertia(1, 1) << ", "
     << p.inertia(2, 2) << R"(], "database": ")" << p.database_path
     << R"(", "forces": {"radiation": "convolution", "diffraction": true, "quadratic_velocity": ")" << quadratic_velocity
@@ -630,14 +670,13 @@ struct DriftSweep {
 DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& krs, const Options& o) {
   std::vector<double> omega;
   for (double kr : krs) omega.push_back(std::sqrt(kDefaultGravity * kr / c.radius));
-  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true);
+  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*middle_field=*/true);
   const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o));
   const double scale = kDefaultDensity * kDefaultGravity * c.radius;
   bem::BemOptions so;
   so.reference_point = c.cg();
   const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(c.mesh())), so);
   const bem::NearFieldDrift nf(solver);
-  const bem::MiddleFieldDrift middle(solver);
   const Hydrostatics h = computeHydrostatics(c.mesh(), c.cg());
   const double pitch_peak = resonances(p.db)[1];
   DriftSweep out;
@@ -673,9 +712,8 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
     ff.y.push_back(p.db.drift_far_field[0][j][0] / scale);
     nfc.x.push_back(kr);
     nfc.y.push_back(p.db.drift_near_field[0][j][0] / scale);
-    const bem::FrequencyResult r = solver.solveFrequency(p.db.omega[j], {0.0});
     mf.x.push_back(kr);
-    mf.y.push_back(middle.drift(r, {p.db.rao[0][j]})[0].x() / scale);
+    mf.y.push_back(p.db.drift_middle_field[0][j][0] / scale);
   }
   out.panel = {"Fig. 6, cylinder " + std::to_string(c.id) + ": mean surge force", "kR", "F / (rho g A^2 R)",
                {ff, nfc, mf, tdc, far_same}};
@@ -694,7 +732,7 @@ Figure seedCylindersDrift(const Options& o) {
   table << std::setprecision(3)
         << "\n\n| cylinder | kR | time domain \"complete\" | far field, same motions | near field, same motions |"
            " TD vs far | TD vs near |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const SeedCylinder* c : {&kCylinder1, &kCylinder2Moored}) {
+  for (const SeedCylinder* c : {&kCylinder1Graded, &kCylinder2MooredGraded}) {
     const DriftSweep d = seedCylinderDrift(*c, c->id == 1 ? kr1 : kr2, o);
     f.panels.push_back(d.panel);
     double worst_far = 0.0, worst_near = 0.0;
