@@ -109,8 +109,9 @@ Vec6 viscousDamping(const SeedCylinder& c, double mass, double i55, double c33, 
 
 // Panel solution of a cylinder on a grid that contains the case frequencies and reaches high
 // enough for the retardation kernel; written to the output directory for the scenes.
+// dense_frequencies: over the band of the cases (0: 24 in quick runs, 48 in full ones).
 Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, const Options& o,
-                 bool with_velocities = false, bool middle_field = false) {
+                 bool with_velocities = false, bool middle_field = false, int dense_frequencies = 0) {
   Prepared p;
   const TriangleMesh mesh = c.mesh();
   const Hydrostatics h = computeHydrostatics(mesh, c.cg());
@@ -126,7 +127,7 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
   // B beyond with its fitted c / w^n tail.
   const double w_top = std::sqrt(kDefaultGravity * 2.2 / c.radius);
   const double w_band = 1.6 * *std::max_element(case_omega.begin(), case_omega.end());
-  const int n_dense = o.quick ? 24 : 48, n_tail = 6;
+  const int n_dense = dense_frequencies > 0 ? dense_frequencies : o.quick ? 24 : 48, n_tail = 6;
   for (int i = 1; i <= n_dense; ++i) b.omega.push_back(w_band * i / n_dense);
   for (int i = 1; i <= n_tail; ++i) b.omega.push_back(w_band + (w_top - w_band) * i / n_tail);
   for (double w : case_omega) b.omega.push_back(w);
@@ -670,7 +671,10 @@ struct DriftSweep {
 DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& krs, const Options& o) {
   std::vector<double> omega;
   for (double kr : krs) omega.push_back(std::sqrt(kDefaultGravity * kr / c.radius));
-  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*middle_field=*/true);
+  // 24 frequencies over the band also in the full run: the graded meshes' 1600-2000 panels cost
+  // a minute of CPU each per 24 with the middle field (the kernel needs fewer:
+  // MovingBodyTermsSceneTest's drift moves by 0.2 % from 30 to 15).
+  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*middle_field=*/true, /*dense_frequencies=*/24);
   const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o));
   const double scale = kDefaultDensity * kDefaultGravity * c.radius;
   bem::BemOptions so;
@@ -724,10 +728,14 @@ Figure seedCylindersDrift(const Options& o) {
   Figure f;
   f.id = "fig06_drift_both_cylinders";
   f.title = "Fig. 6 for both seed cylinders: time-domain drift with the complete terms, far, near and middle fields";
+  // The full run's kR without the pitch resonances (cylinder 1's at kR 0.4, cylinder 2's at 0.2,
+  // where the check does not apply) and with fewer points between kR 0.6 and 1.25 than before
+  // the graded meshes (0.3 and 0.8 on cylinder 1, 0.2, 0.8 and 1.25 on cylinder 2), whose time
+  // domain and panel solutions cost about 4 times the seed meshes'.
   const std::vector<double> kr1 = o.quick ? std::vector<double>{0.2, 0.8, 1.25}
-                                          : std::vector<double>{0.2, 0.3, 0.6, 0.8, 1.0, 1.25};
+                                          : std::vector<double>{0.2, 0.6, 1.0, 1.25};
   const std::vector<double> kr2 = o.quick ? std::vector<double>{0.6, 1.0}
-                                          : std::vector<double>{0.2, 0.3, 0.5, 0.6, 0.8, 1.0, 1.25};
+                                          : std::vector<double>{0.3, 0.5, 0.6, 1.0};
   std::ostringstream table;
   table << std::setprecision(3)
         << "\n\n| cylinder | kR | time domain \"complete\" | far field, same motions | near field, same motions |"
