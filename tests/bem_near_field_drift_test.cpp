@@ -168,14 +168,15 @@ TEST(bemNearFieldDrift, DatabaseHasAllComponents) {
 
 namespace {
 
-// Near - far and middle - far over the far field, F_x, of a floating vertical cylinder at the
-// panel solver's RAOs in head seas: G at kg above the keel, pitch and roll gyration `gyration`,
-// a surge spring (N/m) and the linear damping of the moving-body scene tests.
+// Near - far and (with middle_field) middle - far over the far field, F_x, of a floating vertical
+// cylinder at the panel solver's RAOs in head seas: G at kg above the keel, pitch and roll
+// gyration `gyration`, a surge spring (N/m) and the linear damping of the moving-body scene tests.
 struct FieldDifferences {
   double near, middle;
 };
 std::vector<FieldDifferences> floatingCylinderDifferences(const CylinderSpec& s, double kg, double gyration,
-                                                          double spring, const std::vector<double>& kr) {
+                                                          double spring, const std::vector<double>& kr,
+                                                          bool middle_field = true) {
   const TriangleMesh mesh = makeVerticalCylinder(s);
   const Vec3 cg(0, 0, -s.draft + kg);
   const Hydrostatics h = computeHydrostatics(mesh, cg);
@@ -185,7 +186,7 @@ std::vector<FieldDifferences> floatingCylinderDifferences(const CylinderSpec& s,
   for (double k : kr) o.omega.push_back(std::sqrt(kDefaultGravity * k / s.radius));
   o.heading = {0.0};
   o.compute_limits = false;
-  o.middle_field = true;
+  o.middle_field = middle_field;
   o.mass.topLeftCorner<3, 3>() = mass * Mat3::Identity();
   o.mass.bottomRightCorner<3, 3>() = Vec3(i55, i55, 0.5 * mass * s.radius * s.radius).asDiagonal();
   o.extra_stiffness(0, 0) = spring;
@@ -194,11 +195,14 @@ std::vector<FieldDifferences> floatingCylinderDifferences(const CylinderSpec& s,
   std::vector<FieldDifferences> out;
   for (std::size_t j = 0; j < kr.size(); ++j) {
     const double far = db.drift_far_field[0][j][0];
-    out.push_back({(db.drift_near_field[0][j][0] - far) / far, (db.drift_middle_field[0][j][0] - far) / far});
+    const double middle = middle_field ? db.drift_middle_field[0][j][0] : far;
+    out.push_back({(db.drift_near_field[0][j][0] - far) / far, (middle - far) / far});
     std::cout << s.side_submerged << " side rows, " << s.bottom_rings << " keel rings, grading " << s.grading << ", "
               << immersedMesh(mesh).triangles.size() << " immersed triangles, kR " << kr[j] << ": far "
               << far / (kDefaultDensity * kDefaultGravity * s.radius) << " rho g A^2 R, near - far "
-              << 100 * out.back().near << " %, middle - far " << 100 * out.back().middle << " %\n";
+              << 100 * out.back().near << " %";
+    if (middle_field) std::cout << ", middle - far " << 100 * out.back().middle << " %";
+    std::cout << "\n";
   }
   return out;
 }
@@ -212,22 +216,26 @@ std::vector<FieldDifferences> floatingCylinderDifferences(const CylinderSpec& s,
 // 16 rows (2016 triangles) +1.2 % at kR 0.6 (+28 %) and +0.5 % at kR 1.25 (+3.1 %); 5 rows
 // (608 triangles) +28.9 % at kR 0.6 (+75 %). kR 0.6 is on the upper flank of the pitch resonance,
 // where the drift is the small difference of terms up to 7 times larger (waterline 3.4, rotation
-// -1.6 rho g A^2 R for 0.51). The middle field within 0.05 % of the far field on both.
+// -1.6 rho g A^2 R for 0.51). The middle field within 0.05 % of the far field on both (held
+// at 0.5 % on the coarse one).
 TEST(bemNearFieldDrift, GradingTowardsTheBilgeConvergesTheFloatingCylinder) {
-  auto differences = [](int rows, std::vector<double> kr) {
+  auto differences = [](int rows, std::vector<double> kr, bool middle_field) {
     CylinderSpec s;
     s.side_submerged = s.bottom_rings = rows;
     s.grading = 1.0;
     s.side_above = 2;
     s.deck_rings = 3;
     std::vector<double> near;
-    for (const FieldDifferences& d : floatingCylinderDifferences(s, 0.485, 0.742, 100.0, kr)) {
+    for (const FieldDifferences& d : floatingCylinderDifferences(s, 0.485, 0.742, 100.0, kr, middle_field)) {
       EXPECT_LT(std::abs(d.middle), 0.005);
       near.push_back(d.near);
     }
     return near;
   };
-  const std::vector<double> fine = differences(16, {0.6, 1.25}), coarse = differences(5, {0.6});
+  // The middle field on the coarse mesh only: it agrees with the far field on any mesh (0.05 %
+  // on the fine one), and on 2016 panels it cost twice the rest of the test (Release CPU 8.1 s
+  // with it, 2.8 s without).
+  const std::vector<double> fine = differences(16, {0.6, 1.25}, false), coarse = differences(5, {0.6}, true);
   for (double d : fine) EXPECT_LT(std::abs(d), 0.03) << "issue 12: near within 3 % of far";
   EXPECT_LT(std::abs(fine[0]), 0.2 * std::abs(coarse[0])) << "converging with the mesh";
 }
