@@ -755,18 +755,16 @@ Figure seedCylindersDrift(const Options& o) {
       worst_near = std::max(worst_near, e_near);
     }
     const std::string name = "cylinder " + std::to_string(c->id);
-    // Cylinder 1: the near field (and the time domain, which integrates the same pressures on the
-    // same 320 panels) is 10-50 % from the far field at the sharp bilge (docs/theory-bem.md,
-    // sec. 8.2): issue 12's 10 % against the far field is not met there; held at 100 % so that a
-    // regression shows, the near field at 10 %. Cylinder 2: the time domain is its near field at
-    // the same motions (0.3 % at kR 0.6), but that near field is 14 % above the far field at
-    // kR 0.6 on the 360-panel mesh (and 50 % at kR 0.3): held at 15 %, not met below kR 0.6.
+    // Issue 12's 10 % against the far field, and the time domain against the near field of the
+    // same mesh at 10 %. On the graded meshes the near field is within 1-6 % of the far field
+    // (docs/theory-bem.md, sec. 8.2: cylinder 1's 16 rows, cylinder 2's 32 x 16 x 10); on the
+    // seed's uniform meshes cylinder 1 was 47 % off (held at 100 % then) and cylinder 2 21 %
+    // (held at 15 %).
     f.checks.push_back({name + ", kR 0.2-1.25 outside +-15 % of the pitch resonance: time domain vs near field at the "
                                "same motions (worst relative)",
                         worst_near, 0.10});
-    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12 asks "
-                               "10 %" + (c->id == 1 ? ", not met on the 320-panel mesh" : ", not met at kR 0.6 and below") + ")",
-                        worst_far, c->id == 1 ? 1.0 : 0.15});
+    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12's 10 %)",
+                        worst_far, 0.10});
   }
   f.commentary =
       "Fig. 6 of the seed paper for both cylinders, in regular head waves of H/lambda = 1/100 (cylinder 1 on its 0.1 "
@@ -778,10 +776,15 @@ Figure seedCylindersDrift(const Options& o) {
       "transient (A(0) times its mean acceleration over the window; docs/theory.md, \"Measuring the drift of a moored "
       "body\"). The frequency-domain curves are the far (momentum), near (pressure) and middle (control surface) "
       "fields at the panel solver's RAOs; the crosses are the far field at the time domain's own first harmonics, the "
-      "comparison issue 12 asks (\"at the same motions\"). The time domain follows the near field at the same motions "
-      "(the same second-order pressure on the same panels); where the near field is off the far and middle fields, on "
-      "cylinder 1's sharp bilge of its 320-panel mesh (docs/theory-bem.md, sec. 8.2), the time domain is off by as "
-      "much. Cylinder 2's bilge is deep, and there all three agree." + table.str();
+      "comparison issue 12 asks (\"at the same motions\"). Both cylinders are meshed graded towards the bilge "
+      "(the scene's cylinder generator, grading 1): cylinder 1 with the seed's 32 panels around and 16 side rows "
+      "and 16 keel rings (2016 immersed triangles), cylinder 2 with 32 around, 16 rows and 10 rings (1632), on "
+      "which the near field converges on the far field (docs/theory-bem.md, sec. 8.2: the bilge's singular velocity, "
+      "integrated at the edge points); on the seed's uniform meshes (320 and 360 panels) cylinder 1's near field was "
+      "up to 68 % off the far field at kR 0.6 and the time domain with it. The time domain follows the near field at "
+      "the same motions (the same second-order pressure at the same points). The full run has fewer kR points than "
+      "on the seed meshes (the graded meshes' panel solutions and time domain cost about four times as much) and 24 "
+      "frequencies over the band." + table.str();
   return f;
 }
 
