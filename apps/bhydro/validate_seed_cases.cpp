@@ -33,6 +33,7 @@ struct SeedCylinder {
   // The seed paper's uniform mesh (makeSeedCylinder1/2), or this one (the scene's `cylinder`
   // generator): graded towards the bilge for the drift (docs/theory-bem.md, sec. 8.2).
   std::optional<CylinderSpec> graded = std::nullopt;
+  double time_step = 0.01;  // s, the scene's dt (the RAO analysis takes T / n <= dt, n >= 64)
   TriangleMesh mesh() const {
     if (graded) return makeVerticalCylinder(*graded);
     return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2();
@@ -75,8 +76,10 @@ CylinderSpec gradedCylinder(double radius, double draft, double freeboard, int a
 }
 const SeedCylinder kCylinder1Graded{1, 1.0, 1.0, 0.485, 0.742, 100.0, "seed_cylinder_1_graded",
                                     gradedCylinder(1.0, 1.0, 0.5, 32, 16, 16)};
+// dt 0.025 s (T / 290 at kR 0.3, T / 160 at kR 1): MovingBodyTermsSceneTest's cylinder 2 drift
+// moved by -1.9 and -1.0 % from 0.01 s at kR 0.6 and 1, for 40 % of the time domain's CPU.
 const SeedCylinder kCylinder2MooredGraded{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored_graded",
-                                          gradedCylinder(4.0, 7.9, 2.0, 32, 16, 10)};
+                                          gradedCylinder(4.0, 7.9, 2.0, 32, 16, 10), 0.025};
 
 struct Prepared {
   std::string database_path;
@@ -111,7 +114,7 @@ Vec6 viscousDamping(const SeedCylinder& c, double mass, double i55, double c33, 
 // enough for the retardation kernel; written to the output directory for the scenes.
 // dense_frequencies: over the band of the cases (0: 24 in quick runs, 48 in full ones).
 Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, const Options& o,
-                 bool with_velocities = false, bool middle_field = false, int dense_frequencies = 0) {
+                 bool with_velocities = false, int dense_frequencies = 0) {
   Prepared p;
   const TriangleMesh mesh = c.mesh();
   const Hydrostatics h = computeHydrostatics(mesh, c.cg());
@@ -142,7 +145,6 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
   b.mass.bottomRightCorner<3, 3>() = p.inertia;
   b.extra_stiffness(0, 0) = c.surge_spring;
   b.source = "seed cylinder " + std::to_string(c.id);
-  b.middle_field = middle_field;  // drift_middle_field at the RAOs
   {
     // The damping needs A11 and A55: one low-frequency solve first.
     bem::BemOptions first = b;
@@ -181,7 +183,7 @@ SceneDef cylinderScene(const SeedCylinder& c, const Prepared& p, const std::stri
   if (c.surge_spring > 0) s << R"(, "springs": [{"dof": "surge", "stiffness": )" << c.surge_spring << "}]";
   // As in the paper: the coupled motion in surge, heave and pitch (head seas). Left free, the
   // axisymmetric body slowly trades pitch for roll through the nonlinear restoring (a whirl).
-  s << R"(, "dofs": ["surge", "heave", "pitch"]}], "dt": 0.01})";
+  s << R"(, "dofs": ["surge", "heave", "pitch"]}], "dt": )" << c.time_step << "}";
   SceneDef scene = parseScene(s.str(), "seed cylinder " + std::to_string(c.id));
   scene.bodies[0].panel_velocities = p.velocities;
   return scene;
@@ -671,20 +673,23 @@ struct DriftSweep {
 DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& krs, const Options& o) {
   std::vector<double> omega;
   for (double kr : krs) omega.push_back(std::sqrt(kDefaultGravity * kr / c.radius));
-  // 24 frequencies over the band also in the full run: the graded meshes' 1600-2000 panels cost
-  // a minute of CPU each per 24 with the middle field (the kernel needs fewer:
-  // MovingBodyTermsSceneTest's drift moves by 0.2 % from 30 to 15).
-  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*middle_field=*/true, /*dense_frequencies=*/24);
+  // 24 frequencies over the band also in the full run, for the graded meshes' 1600-2000 panels
+  // (the kernel needs fewer: MovingBodyTermsSceneTest's drift moves by 0.2 % from 30 to 15).
+  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*dense_frequencies=*/24);
   const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o));
   const double scale = kDefaultDensity * kDefaultGravity * c.radius;
   bem::BemOptions so;
   so.reference_point = c.cg();
   const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(c.mesh())), so);
   const bem::NearFieldDrift nf(solver);
+  // The middle field at the cases only (on 2000 panels each frequency's costs twice its panel
+  // solution), at the RAOs.
+  const bem::MiddleFieldDrift middle(solver);
   const Hydrostatics h = computeHydrostatics(c.mesh(), c.cg());
   const double pitch_peak = resonances(p.db)[1];
   DriftSweep out;
   Curve tdc{"time domain, \"complete\"", {}, {}, "D"}, far_same{"far field at the time domain's motions", {}, {}, "x"};
+  Curve mf{"frequency domain, middle field", {}, {}, "o"};
   for (std::size_t i = 0; i < omega.size(); ++i) {
     const double A = td.wave_amplitude[i], w = omega[i];
     CVec6 xi = CVec6::Zero();
@@ -705,9 +710,10 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
     tdc.y.push_back(out.td.back());
     far_same.x.push_back(krs[i]);
     far_same.y.push_back(out.far_same.back());
+    mf.x.push_back(krs[i]);
+    mf.y.push_back(middle.drift(middle.field(r), {p.db.rao[0][indexOf(p.db.omega, w)]})[0].x() / scale);
   }
-  Curve ff{"frequency domain, far field", {}, {}, "-"}, nfc{"frequency domain, near field", {}, {}, "--"},
-      mf{"frequency domain, middle field", {}, {}, ":"};
+  Curve ff{"frequency domain, far field", {}, {}, "-"}, nfc{"frequency domain, near field", {}, {}, "--"};
   const double kr_top = 1.4;
   for (std::size_t j = 0; j < p.db.omega.size(); ++j) {
     const double kr = kOf(p.db.omega[j]) * c.radius;
@@ -716,8 +722,6 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
     ff.y.push_back(p.db.drift_far_field[0][j][0] / scale);
     nfc.x.push_back(kr);
     nfc.y.push_back(p.db.drift_near_field[0][j][0] / scale);
-    mf.x.push_back(kr);
-    mf.y.push_back(p.db.drift_middle_field[0][j][0] / scale);
   }
   out.panel = {"Fig. 6, cylinder " + std::to_string(c.id) + ": mean surge force", "kR", "F / (rho g A^2 R)",
                {ff, nfc, mf, tdc, far_same}};
@@ -784,7 +788,8 @@ Figure seedCylindersDrift(const Options& o) {
       "up to 68 % off the far field at kR 0.6 and the time domain with it. The time domain follows the near field at "
       "the same motions (the same second-order pressure at the same points). The full run has fewer kR points than "
       "on the seed meshes (the graded meshes' panel solutions and time domain cost about four times as much) and 24 "
-      "frequencies over the band." + table.str();
+      "frequencies over the band; the middle field (circles) at the cases' kR only, and cylinder 2's time step "
+      "0.025 s." + table.str();
   return f;
 }
 
