@@ -744,7 +744,12 @@ Figure seedCylindersDrift(const Options& o) {
   table << std::setprecision(3)
         << "\n\n| cylinder | kR | time domain \"complete\" | far field, same motions | near field, same motions |"
            " TD vs far | TD vs near |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const SeedCylinder* c : {&kCylinder1Graded, &kCylinder2MooredGraded}) {
+  // The quick run (ValidateTest, CI) keeps the seed's uniform meshes: the graded ones cost about
+  // four times as much, and their checks are the full run's.
+  const std::vector<const SeedCylinder*> cylinders =
+      o.quick ? std::vector<const SeedCylinder*>{&kCylinder1, &kCylinder2Moored}
+              : std::vector<const SeedCylinder*>{&kCylinder1Graded, &kCylinder2MooredGraded};
+  for (const SeedCylinder* c : cylinders) {
     const DriftSweep d = seedCylinderDrift(*c, c->id == 1 ? kr1 : kr2, o);
     f.panels.push_back(d.panel);
     double worst_far = 0.0, worst_near = 0.0;
@@ -759,16 +764,19 @@ Figure seedCylindersDrift(const Options& o) {
       worst_near = std::max(worst_near, e_near);
     }
     const std::string name = "cylinder " + std::to_string(c->id);
-    // Issue 12's 10 % against the far field, and the time domain against the near field of the
-    // same mesh at 10 %. On the graded meshes the near field is within 1-6 % of the far field
-    // (docs/theory-bem.md, sec. 8.2: cylinder 1's 16 rows, cylinder 2's 32 x 16 x 10); on the
-    // seed's uniform meshes cylinder 1 was 47 % off (held at 100 % then) and cylinder 2 21 %
-    // (held at 15 %).
+    // Issue 12's 10 % against the far field on the graded meshes, where the near field is within
+    // 1-6 % of the far field (docs/theory-bem.md, sec. 8.2: cylinder 1's 16 rows, cylinder 2's
+    // 32 x 16 x 10); the time domain against the near field of the same mesh at 10 %. On the
+    // seed's uniform meshes (the quick run) the near field itself is off the far field at the
+    // sharp bilge: cylinder 1 by 10-70 % (held at 100 % so that a regression shows), cylinder 2
+    // by 14 % at kR 0.6 (held at 15 %).
+    const bool graded = c->graded.has_value();
     f.checks.push_back({name + ", kR 0.2-1.25 outside +-15 % of the pitch resonance: time domain vs near field at the "
                                "same motions (worst relative)",
                         worst_near, 0.10});
-    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12's 10 %)",
-                        worst_far, 0.10});
+    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12's 10 %" +
+                            (graded ? std::string(")") : ", not met on the seed's uniform mesh)"),
+                        worst_far, graded ? 0.10 : c->id == 1 ? 1.0 : 0.15});
   }
   f.commentary =
       "Fig. 6 of the seed paper for both cylinders, in regular head waves of H/lambda = 1/100 (cylinder 1 on its 0.1 "
