@@ -797,7 +797,7 @@ Figure seedCylindersDrift(const Options& o) {
       "the same motions (the same second-order pressure at the same points). The full run has fewer kR points than "
       "on the seed meshes (the graded meshes' panel solutions and time domain cost about four times as much) and 24 "
       "frequencies over the band; the middle field (circles) at the cases' kR only, and cylinder 2's time step "
-      "0.025 s." + table.str();
+      "0.025 s." + std::string(o.quick ? " (The quick run keeps the seed's uniform meshes.)" : "") + table.str();
   return f;
 }
 
