@@ -40,7 +40,9 @@ struct FloatingCase {
   Vec3 cg;
   double radius, gyration, spring;
   std::vector<double> kr;
-  double dt = 0.01;  // s, the scene's time step (the RAO analysis takes T / n <= dt, n >= 64)
+  // s, the scene's time step at each kR (the RAO analysis takes T / n <= dt, n >= 64); 0.01 s
+  // where not given.
+  std::vector<double> dt = {};
 };
 
 struct Drift {
@@ -103,17 +105,21 @@ std::vector<Drift> completeDrift(const FloatingCase& k) {
     << R"(", "forces": {"radiation": "convolution", "diffraction": true, "quadratic_velocity": "complete", )"
     << R"("drag": {"linear": [)" << damping[0] << ", 0, " << damping[2] << ", 0, " << damping[4] << R"(, 0]}},)"
     << R"( "springs": [{"dof": "surge", "stiffness": )" << spring << R"(}], "dofs": ["surge", "heave", "pitch"]}],)"
-    << R"( "dt": )" << k.dt << "}";
+    << R"( "dt": 0.01})";
   SceneDef scene = parseScene(s.str(), k.name);
   scene.bodies[0].panel_velocities = std::make_shared<const PanelVelocityTable>(std::move(table));
   RaoSettings settings;
-  settings.omega = omega;
   settings.steepness = 0.01;
   settings.periods = 8;
   settings.ramp_periods = 10;
   settings.settle_periods = 30;
-  const RaoResult r = runRaoAnalysis(scene, settings);
-  EXPECT_TRUE(r.bodies[0].forces.count("moving_body_terms"));
+  std::vector<RaoResult> runs;  // one a kR, at its own time step
+  for (std::size_t i = 0; i < omega.size(); ++i) {
+    if (i < k.dt.size()) scene.dt = k.dt[i];
+    settings.omega = {omega[i]};
+    runs.push_back(runRaoAnalysis(scene, settings));
+    EXPECT_TRUE(runs.back().bodies[0].forces.count("moving_body_terms"));
+  }
   EXPECT_TRUE(db.has_added_mass_zero);
   // The frequency domain at the time domain's motions, on the panels of the same solution.
   bem::BemOptions fo = o;
@@ -123,10 +129,11 @@ std::vector<Drift> completeDrift(const FloatingCase& k) {
   const double rho_g_r = kDefaultDensity * kDefaultGravity * radius;
   std::vector<Drift> out;
   for (std::size_t i = 0; i < omega.size(); ++i) {
-    const double A = r.wave_amplitude[i], w = omega[i];
+    const RaoResult& r = runs[i];
+    const double A = r.wave_amplitude[0], w = omega[i];
     const auto& m = r.bodies[0].motion;
     CVec6 xi = CVec6::Zero();  // per unit wave amplitude, exp(-i w t), about the CG
-    for (int d = 0; d < 6; ++d) xi[d] = std::polar(m.first_amplitude[i][d], m.first_phase_deg[i][d] * kPi / 180.0) / A;
+    for (int d = 0; d < 6; ++d) xi[d] = std::polar(m.first_amplitude[0][d], m.first_phase_deg[0][d] * kPi / 180.0) / A;
     const bem::FrequencyResult fr = solver.solveFrequency(w, {0.0});
     const bem::PanelVelocities v = bem::panelVelocities(solver, nf.gradient(), fr);
     // F1, the first-order fluid force at these motions (for the near field's rotation term):
@@ -136,7 +143,7 @@ std::vector<Drift> completeDrift(const FloatingCase& k) {
                      h.stiffness.cast<Complex>() * xi;
     Drift d;
     d.kr = k.kr[i];
-    d.time_domain = meanWaveForce(r.bodies[0], i, db.added_mass_zero)[0] / (rho_g_r * A * A);
+    d.time_domain = meanWaveForce(r.bodies[0], 0, db.added_mass_zero)[0] / (rho_g_r * A * A);
     d.far = solver.farFieldDrift(fr, 0, 0.0, xi).x() / rho_g_r;
     d.near = nf.drift(fr, v, 0, xi, f1).total()[0] / rho_g_r;
     const std::size_t j = std::size_t(std::find(db.omega.begin(), db.omega.end(), w) - db.omega.begin());
@@ -194,7 +201,7 @@ TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameM
   graded.deck_rings = 3;
   graded.grading = 1.0;
   for (const Drift& d : completeDrift({"cylinder2", cylinderGenerator(graded), makeVerticalCylinder(graded),
-                                       Vec3(0, 0, -7.9 + 3.6), 4.0, 4.0, 12000.0, {0.6, 1.0}, 0.025})) {
+                                       Vec3(0, 0, -7.9 + 3.6), 4.0, 4.0, 12000.0, {0.6, 1.0}, {0.025, 0.025}})) {
     EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far)) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.near, 0.05 * std::abs(d.near)) << "kR " << d.kr;
@@ -208,8 +215,9 @@ TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameM
 // (bem_edge_velocity.h; docs/theory-bem.md, sec. 8.2, "Sharp edges"): its near field is within
 // 2.1 % of the far field at kR 1.25 (the seed's 5 rows graded, 608 triangles: 6.7 %, which left
 // the time domain 12.3 % off the far field there). Measured: kR 0.2: 0.01009 against 0.01070 far
-// (5.7 %) and 0.01057 near (4.5 %); kR 1.25: 0.3869 against 0.3545 far (9.1 %) and 0.3629 near
-// (6.6 %). Issue 12's 10 % against the far field holds at both. The time domain
+// (5.7 %) and 0.01057 near (4.5 %); kR 1.25 (dt 0.028 s = T / 65: the drift moved by -0.12 %
+// from 0.01 s, for a fifth of the time domain's steps): 0.3865 against 0.3536 far (9.3 %) and
+// 0.3618 near (6.8 %). Issue 12's 10 % against the far field holds at both. The time domain
 // against the near field of the same mesh: at kR 0.2 the short window's residue of the slow
 // surge transient (A = 0.16 m on a 1 m draft); at kR 1.25 the time domain stays at 0.387 from 5 to
 // 10 rows (0.392 on 5) while the near field moves 2.9 % towards the far field, and it moves by
@@ -224,7 +232,7 @@ TEST(MovingBodyTermsSceneTest, FloatingSeedCylinder1DriftIsTheFarFieldAtTheSameM
   graded.side_above = 2;
   graded.deck_rings = 3;
   for (const Drift& d : completeDrift({"cylinder1", cylinderGenerator(graded), makeVerticalCylinder(graded),
-                                       Vec3(0, 0, -1.0 + 0.485), 1.0, 0.742, 100.0, {0.2, 1.25}})) {
+                                       Vec3(0, 0, -1.0 + 0.485), 1.0, 0.742, 100.0, {0.2, 1.25}, {0.01, 0.028}})) {
     EXPECT_FALSE(d.near_pitch_resonance) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.near, (d.kr < 0.5 ? 0.10 : 0.08) * std::abs(d.near)) << "kR " << d.kr;
     EXPECT_NEAR(d.time_domain, d.far, 0.10 * std::abs(d.far)) << "kR " << d.kr;
