@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 
 #include "bhydro/bem_middle_field_drift.h"
@@ -29,7 +30,33 @@ struct SeedCylinder {
   int id;
   double radius, draft, kg, gyration, surge_spring;
   const char* database_stem = nullptr;  // file of its panel solution; default seed_cylinder_<id>
-  TriangleMesh mesh() const { return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2(); }
+  // The seed paper's uniform mesh (makeSeedCylinder1/2), or this one (the scene's `cylinder`
+  // generator): graded towards the bilge for the drift (docs/theory-bem.md, sec. 8.2).
+  std::optional<CylinderSpec> graded = std::nullopt;
+  double time_step = 0.01;  // s, the scene's dt (the RAO analysis takes T / n <= dt, n >= 64)
+  TriangleMesh mesh() const {
+    if (graded) return makeVerticalCylinder(*graded);
+    return id == 1 ? makeSeedCylinder1() : makeSeedCylinder2();
+  }
+  // The scene's mesh object of the same mesh.
+  std::string meshJson() const {
+    if (!graded) return R"({"generator": "seed_cylinder_)" + std::to_string(id) + R"("})";
+    const CylinderSpec& g = *graded;
+    std::ostringstream s;
+    s << R"({"generator": "cylinder")";
+    for (const auto& [key, value] :
+         std::vector<std::pair<const char*, double>>{{"radius", g.radius},
+                                                     {"draft", g.draft},
+                                                     {"freeboard", g.freeboard},
+                                                     {"circumferential", g.circumferential},
+                                                     {"side_submerged", g.side_submerged},
+                                                     {"side_above", g.side_above},
+                                                     {"bottom_rings", g.bottom_rings},
+                                                     {"deck_rings", g.deck_rings},
+                                                     {"grading", g.grading}})
+      s << R"(, ")" << key << R"(": )" << value;
+    return s.str() + "}";
+  }
   Vec3 cg() const { return Vec3(0, 0, -draft + kg); }
 };
 const SeedCylinder kCylinder1{1, 1.0, 1.0, 0.485, 0.742, 100.0};
@@ -38,6 +65,21 @@ const SeedCylinder kCylinder2{2, 4.0, 7.9, 3.60, 4.0, 0.0};
 // its 400 t and A11), for its drift (fig06_drift_both_cylinders): free in surge it drifts, and
 // the trend of its surge leaks into the first harmonics the far field is evaluated at.
 const SeedCylinder kCylinder2Moored{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored"};
+
+// The seed's panels around, rows and rings graded towards the bilge (CylinderSpec::grading 1),
+// for Fig. 6: the bilge's singular velocity needs them for the near field and the time domain
+// (docs/theory-bem.md, sec. 8.2: cylinder 1's near field within 3 % of the far field for
+// kR 0.2-1.25 on 16 graded rows, 68 % off at kR 0.6 on the seed's uniform mesh).
+CylinderSpec gradedCylinder(double radius, double draft, double freeboard, int around, int side_rows, int keel_rings) {
+  // radius, draft, freeboard, around, rows below and above the waterline, keel and deck rings, grading
+  return CylinderSpec{radius, draft, freeboard, around, side_rows, 2, keel_rings, 3, 1.0};
+}
+const SeedCylinder kCylinder1Graded{1, 1.0, 1.0, 0.485, 0.742, 100.0, "seed_cylinder_1_graded",
+                                    gradedCylinder(1.0, 1.0, 0.5, 32, 16, 16)};
+// dt 0.025 s (T / 290 at kR 0.3, T / 160 at kR 1): MovingBodyTermsSceneTest's cylinder 2 drift
+// moved by -1.9 and -1.0 % from 0.01 s at kR 0.6 and 1, for 40 % of the time domain's CPU.
+const SeedCylinder kCylinder2MooredGraded{2, 4.0, 7.9, 3.60, 4.0, 12000.0, "seed_cylinder_2_moored_graded",
+                                          gradedCylinder(4.0, 7.9, 2.0, 32, 16, 10), 0.025};
 
 struct Prepared {
   std::string database_path;
@@ -70,8 +112,9 @@ Vec6 viscousDamping(const SeedCylinder& c, double mass, double i55, double c33, 
 
 // Panel solution of a cylinder on a grid that contains the case frequencies and reaches high
 // enough for the retardation kernel; written to the output directory for the scenes.
+// dense_frequencies: over the band of the cases (0: 24 in quick runs, 48 in full ones).
 Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, const Options& o,
-                 bool with_velocities = false) {
+                 bool with_velocities = false, int dense_frequencies = 0) {
   Prepared p;
   const TriangleMesh mesh = c.mesh();
   const Hydrostatics h = computeHydrostatics(mesh, c.cg());
@@ -87,7 +130,7 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
   // B beyond with its fitted c / w^n tail.
   const double w_top = std::sqrt(kDefaultGravity * 2.2 / c.radius);
   const double w_band = 1.6 * *std::max_element(case_omega.begin(), case_omega.end());
-  const int n_dense = o.quick ? 24 : 48, n_tail = 6;
+  const int n_dense = dense_frequencies > 0 ? dense_frequencies : o.quick ? 24 : 48, n_tail = 6;
   for (int i = 1; i <= n_dense; ++i) b.omega.push_back(w_band * i / n_dense);
   for (int i = 1; i <= n_tail; ++i) b.omega.push_back(w_band + (w_top - w_band) * i / n_tail);
   for (double w : case_omega) b.omega.push_back(w);
@@ -130,7 +173,7 @@ Prepared prepare(const SeedCylinder& c, const std::vector<double>& case_omega, c
 // radiation velocities added to the quadratic pressure; needs p.velocities).
 SceneDef cylinderScene(const SeedCylinder& c, const Prepared& p, const std::string& quadratic_velocity = "incident") {
   std::ostringstream s;
-  s << R"({"bodies": [{"name": "cylinder", "mesh": {"generator": "seed_cylinder_)" << c.id << R"("}, "mass": )" << p.mass
+  s << R"({"bodies": [{"name": "cylinder", "mesh": )" << c.meshJson() << R"(, "mass": )" << p.mass
     << R"(, "cg": [0, 0, )" << c.cg().z() << R"(], "inertia": [)" << p.inertia(0, 0) << ", " << p.inertia(1, 1) << ", "
     << p.inertia(2, 2) << R"(], "database": ")" << p.database_path
     << R"(", "forces": {"radiation": "convolution", "diffraction": true, "quadratic_velocity": ")" << quadratic_velocity
@@ -140,7 +183,7 @@ SceneDef cylinderScene(const SeedCylinder& c, const Prepared& p, const std::stri
   if (c.surge_spring > 0) s << R"(, "springs": [{"dof": "surge", "stiffness": )" << c.surge_spring << "}]";
   // As in the paper: the coupled motion in surge, heave and pitch (head seas). Left free, the
   // axisymmetric body slowly trades pitch for roll through the nonlinear restoring (a whirl).
-  s << R"(, "dofs": ["surge", "heave", "pitch"]}], "dt": 0.01})";
+  s << R"(, "dofs": ["surge", "heave", "pitch"]}], "dt": )" << c.time_step << "}";
   SceneDef scene = parseScene(s.str(), "seed cylinder " + std::to_string(c.id));
   scene.bodies[0].panel_velocities = p.velocities;
   return scene;
@@ -630,18 +673,23 @@ struct DriftSweep {
 DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& krs, const Options& o) {
   std::vector<double> omega;
   for (double kr : krs) omega.push_back(std::sqrt(kDefaultGravity * kr / c.radius));
-  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true);
+  // 24 frequencies over the band also in the full run, for the graded meshes' 1600-2000 panels
+  // (the kernel needs fewer: MovingBodyTermsSceneTest's drift moves by 0.2 % from 30 to 15).
+  const Prepared p = prepare(c, omega, o, /*with_velocities=*/true, /*dense_frequencies=*/24);
   const RaoResult td = runRaoAnalysis(cylinderScene(c, p, "complete"), raoSettings(omega, 0.01, o));
   const double scale = kDefaultDensity * kDefaultGravity * c.radius;
   bem::BemOptions so;
   so.reference_point = c.cg();
   const bem::BemSolver solver(bem::PanelMesh::fromTriangles(immersedMesh(c.mesh())), so);
   const bem::NearFieldDrift nf(solver);
+  // The middle field at the cases only (on 2000 panels each frequency's costs twice its panel
+  // solution), at the RAOs.
   const bem::MiddleFieldDrift middle(solver);
   const Hydrostatics h = computeHydrostatics(c.mesh(), c.cg());
   const double pitch_peak = resonances(p.db)[1];
   DriftSweep out;
   Curve tdc{"time domain, \"complete\"", {}, {}, "D"}, far_same{"far field at the time domain's motions", {}, {}, "x"};
+  Curve mf{"frequency domain, middle field", {}, {}, "o"};
   for (std::size_t i = 0; i < omega.size(); ++i) {
     const double A = td.wave_amplitude[i], w = omega[i];
     CVec6 xi = CVec6::Zero();
@@ -662,9 +710,10 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
     tdc.y.push_back(out.td.back());
     far_same.x.push_back(krs[i]);
     far_same.y.push_back(out.far_same.back());
+    mf.x.push_back(krs[i]);
+    mf.y.push_back(middle.drift(middle.field(r), {p.db.rao[0][indexOf(p.db.omega, w)]})[0].x() / scale);
   }
-  Curve ff{"frequency domain, far field", {}, {}, "-"}, nfc{"frequency domain, near field", {}, {}, "--"},
-      mf{"frequency domain, middle field", {}, {}, ":"};
+  Curve ff{"frequency domain, far field", {}, {}, "-"}, nfc{"frequency domain, near field", {}, {}, "--"};
   const double kr_top = 1.4;
   for (std::size_t j = 0; j < p.db.omega.size(); ++j) {
     const double kr = kOf(p.db.omega[j]) * c.radius;
@@ -673,9 +722,6 @@ DriftSweep seedCylinderDrift(const SeedCylinder& c, const std::vector<double>& k
     ff.y.push_back(p.db.drift_far_field[0][j][0] / scale);
     nfc.x.push_back(kr);
     nfc.y.push_back(p.db.drift_near_field[0][j][0] / scale);
-    const bem::FrequencyResult r = solver.solveFrequency(p.db.omega[j], {0.0});
-    mf.x.push_back(kr);
-    mf.y.push_back(middle.drift(r, {p.db.rao[0][j]})[0].x() / scale);
   }
   out.panel = {"Fig. 6, cylinder " + std::to_string(c.id) + ": mean surge force", "kR", "F / (rho g A^2 R)",
                {ff, nfc, mf, tdc, far_same}};
@@ -686,15 +732,24 @@ Figure seedCylindersDrift(const Options& o) {
   Figure f;
   f.id = "fig06_drift_both_cylinders";
   f.title = "Fig. 6 for both seed cylinders: time-domain drift with the complete terms, far, near and middle fields";
+  // The full run's kR without the pitch resonances (cylinder 1's at kR 0.4, cylinder 2's at 0.2,
+  // where the check does not apply) and with fewer points between kR 0.6 and 1.25 than before
+  // the graded meshes (0.3 and 0.8 on cylinder 1, 0.2, 0.8 and 1.25 on cylinder 2), whose time
+  // domain and panel solutions cost about 4 times the seed meshes'.
   const std::vector<double> kr1 = o.quick ? std::vector<double>{0.2, 0.8, 1.25}
-                                          : std::vector<double>{0.2, 0.3, 0.6, 0.8, 1.0, 1.25};
+                                          : std::vector<double>{0.2, 0.6, 1.0, 1.25};
   const std::vector<double> kr2 = o.quick ? std::vector<double>{0.6, 1.0}
-                                          : std::vector<double>{0.2, 0.3, 0.5, 0.6, 0.8, 1.0, 1.25};
+                                          : std::vector<double>{0.3, 0.5, 0.6, 1.0};
   std::ostringstream table;
   table << std::setprecision(3)
         << "\n\n| cylinder | kR | time domain \"complete\" | far field, same motions | near field, same motions |"
            " TD vs far | TD vs near |\n| --- | --- | --- | --- | --- | --- | --- |\n";
-  for (const SeedCylinder* c : {&kCylinder1, &kCylinder2Moored}) {
+  // The quick run (ValidateTest, CI) keeps the seed's uniform meshes: the graded ones cost about
+  // four times as much, and their checks are the full run's.
+  const std::vector<const SeedCylinder*> cylinders =
+      o.quick ? std::vector<const SeedCylinder*>{&kCylinder1, &kCylinder2Moored}
+              : std::vector<const SeedCylinder*>{&kCylinder1Graded, &kCylinder2MooredGraded};
+  for (const SeedCylinder* c : cylinders) {
     const DriftSweep d = seedCylinderDrift(*c, c->id == 1 ? kr1 : kr2, o);
     f.panels.push_back(d.panel);
     double worst_far = 0.0, worst_near = 0.0;
@@ -709,18 +764,24 @@ Figure seedCylindersDrift(const Options& o) {
       worst_near = std::max(worst_near, e_near);
     }
     const std::string name = "cylinder " + std::to_string(c->id);
-    // Cylinder 1: the near field (and the time domain, which integrates the same pressures on the
-    // same 320 panels) is 10-50 % from the far field at the sharp bilge (docs/theory-bem.md,
-    // sec. 8.2): issue 12's 10 % against the far field is not met there; held at 100 % so that a
-    // regression shows, the near field at 10 %. Cylinder 2: the time domain is its near field at
-    // the same motions (0.3 % at kR 0.6), but that near field is 14 % above the far field at
-    // kR 0.6 on the 360-panel mesh (and 50 % at kR 0.3): held at 15 %, not met below kR 0.6.
+    // Issue 12's 10 % against the far field on the graded meshes, where the near field is within
+    // 1-6 % of the far field (docs/theory-bem.md, sec. 8.2: cylinder 1's 16 rows, cylinder 2's
+    // 32 x 16 x 10); the time domain against the near field of the same mesh at 10 %. On the
+    // seed's uniform meshes (the quick run) the near field itself is off the far field at the
+    // sharp bilge: cylinder 1 by 10-70 % (held at 100 % so that a regression shows), cylinder 2
+    // by 14 % at kR 0.6 (held at 15 %).
+    // On the graded meshes cylinder 1 is at 13 % at kR 0.6, where the drift rises steeply
+    // above the pitch resonance (0.51 to 0.96 rho g A^2 R from kR 0.6 to 0.67) and the time
+    // domain falls below both fields (0.46 against 0.53 far and 0.55 near): held at 15 % (100 %
+    // before), not met; cylinder 2 meets the 10 % (9.5 % at kR 0.3, 20.6 % on its seed mesh).
+    const bool graded = c->graded.has_value();
+    const bool issue_met = graded && c->id == 2;
     f.checks.push_back({name + ", kR 0.2-1.25 outside +-15 % of the pitch resonance: time domain vs near field at the "
                                "same motions (worst relative)",
                         worst_near, 0.10});
-    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12 asks "
-                               "10 %" + (c->id == 1 ? ", not met on the 320-panel mesh" : ", not met at kR 0.6 and below") + ")",
-                        worst_far, c->id == 1 ? 1.0 : 0.15});
+    f.checks.push_back({name + ", same: time domain vs far field at the same motions (worst relative; issue 12's 10 %" +
+                            (issue_met ? std::string(")") : ", not met)"),
+                        worst_far, issue_met ? 0.10 : graded ? 0.15 : c->id == 1 ? 1.0 : 0.15});
   }
   f.commentary =
       "Fig. 6 of the seed paper for both cylinders, in regular head waves of H/lambda = 1/100 (cylinder 1 on its 0.1 "
@@ -732,10 +793,16 @@ Figure seedCylindersDrift(const Options& o) {
       "transient (A(0) times its mean acceleration over the window; docs/theory.md, \"Measuring the drift of a moored "
       "body\"). The frequency-domain curves are the far (momentum), near (pressure) and middle (control surface) "
       "fields at the panel solver's RAOs; the crosses are the far field at the time domain's own first harmonics, the "
-      "comparison issue 12 asks (\"at the same motions\"). The time domain follows the near field at the same motions "
-      "(the same second-order pressure on the same panels); where the near field is off the far and middle fields, on "
-      "cylinder 1's sharp bilge of its 320-panel mesh (docs/theory-bem.md, sec. 8.2), the time domain is off by as "
-      "much. Cylinder 2's bilge is deep, and there all three agree." + table.str();
+      "comparison issue 12 asks (\"at the same motions\"). Both cylinders are meshed graded towards the bilge "
+      "(the scene's cylinder generator, grading 1): cylinder 1 with the seed's 32 panels around and 16 side rows "
+      "and 16 keel rings (2016 immersed triangles), cylinder 2 with 32 around, 16 rows and 10 rings (1632), on "
+      "which the near field converges on the far field (docs/theory-bem.md, sec. 8.2: the bilge's singular velocity, "
+      "integrated at the edge points); on the seed's uniform meshes (320 and 360 panels) cylinder 1's near field was "
+      "up to 68 % off the far field at kR 0.6 and the time domain with it. The time domain follows the near field at "
+      "the same motions (the same second-order pressure at the same points). The full run has fewer kR points than "
+      "on the seed meshes (the graded meshes' panel solutions and time domain cost about four times as much) and 24 "
+      "frequencies over the band; the middle field (circles) at the cases' kR only, and cylinder 2's time step "
+      "0.025 s." + std::string(o.quick ? " (The quick run keeps the seed's uniform meshes.)" : "") + table.str();
   return f;
 }
 
