@@ -1,7 +1,7 @@
 # Sanitizer and fuzzer flags for every target of the build (docs/development.md).
 #   -DBHYDRO_SANITIZE=address,undefined   ASan + UBSan on every target, UBSan findings fatal
-#   -DBHYDRO_FUZZ=ON                      clang only: libFuzzer coverage on every target, the
-#                                         fuzz_* harnesses in fuzz/; implies address,undefined
+#   -DBHYDRO_FUZZ=ON                      clang only: the fuzz_* harnesses in fuzz/, their readers
+#                                         with libFuzzer coverage; implies address,undefined
 # The flags are set with add_compile_options/add_link_options before any target is made, so the
 # library, the CLI, the tests, the benchmarks and the demos are all built the same way, and
 # BHYDRO_SANITIZE_FLAGS is handed to the package consumer test (tests/CMakeLists.txt).
@@ -16,6 +16,15 @@ if(BHYDRO_FUZZ)
 endif()
 
 set(BHYDRO_SANITIZE_FLAGS "")
+# libFuzzer's coverage instrumentation, for the harnesses' readers alone (fuzz/CMakeLists.txt:
+# bhydro_fuzz_readers, bhydro_fuzz_support and fuzz_scene's own copy of the scene parser), not
+# for the libraries the tests, the CLI and the demos link: its comparison hooks and edge
+# counters cost the instrumented panel solver about 19 % of its CPU (docs/development.md,
+# "Measured, fifth session") and buy nothing outside a fuzzer.
+set(BHYDRO_FUZZ_COVERAGE_FLAGS "")
+if(BHYDRO_FUZZ)
+  set(BHYDRO_FUZZ_COVERAGE_FLAGS -fsanitize=fuzzer-no-link)
+endif()
 if(BHYDRO_SANITIZE)
   # -fno-sanitize-recover: a UBSan finding aborts the program, so the test that reaches it fails
   # (the same as UBSAN_OPTIONS=halt_on_error=1, but without depending on the environment).
@@ -26,11 +35,6 @@ if(BHYDRO_SANITIZE)
     list(APPEND BHYDRO_SANITIZE_FLAGS -gline-tables-only)
   else()
     list(APPEND BHYDRO_SANITIZE_FLAGS -g1)
-  endif()
-  if(BHYDRO_FUZZ)
-    # Coverage for libFuzzer in every library; the harnesses alone link libFuzzer's main
-    # (-fsanitize=fuzzer in fuzz/CMakeLists.txt), so the tests keep gtest's.
-    list(APPEND BHYDRO_SANITIZE_FLAGS -fsanitize=fuzzer-no-link)
   endif()
   add_compile_options(${BHYDRO_SANITIZE_FLAGS})
   add_link_options(${BHYDRO_SANITIZE_FLAGS})
