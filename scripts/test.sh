@@ -2,8 +2,9 @@
 # The README's second command (and CI's, .ci/run): install what is missing, then three stages
 # (docs/development.md), each printed with its wall and CPU time, and a final summary line:
 #   release  GCC 12 Release build in build/ and the whole test suite
-#   asan     clang 14 -O2 build with ASan + UBSan (and libFuzzer coverage) in build-asan/: the
-#            second compiler and the sanitizers in one build; under it the tests of
+#   asan     clang 14 -O2 build with ASan + UBSan in build-asan/ (libFuzzer coverage on the fuzz
+#            harnesses' readers alone): the second compiler and the sanitizers in one build;
+#            under it the tests of
 #            BHYDRO_ASAN_TESTS (LeakSanitizer suppressions: tests/lsan.supp)
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
 #            each on their seed corpus fuzz/corpus/NAME/, BHYDRO_JOBS at a time
@@ -68,7 +69,7 @@ asan_programs=(mesh_test hostile_input_test hostile_cli_test fuzz_regression_tes
 asan_suites='^(MeshTest|HostileInputTest|HostileCliTest|FuzzRegressionTest|IsolatedReadTest|DatabaseBemio|DatabaseJson|NemohImport|WamitImport|CapytaineImport|bemSolver|FloodingTest|FloodingValidateTest|WettedSurfaceTest|HydrostaticsTest)\.|^PackageConsumer$'
 
 asan_stage() {
-  banner "asan: clang -O2 build with -fsanitize=address,undefined (+ fuzzer coverage) in build-asan/, then the ${asan_tests} test set under the sanitizers"
+  banner "asan: clang -O2 build with -fsanitize=address,undefined in build-asan/ (fuzzer coverage on the harnesses' readers), then the ${asan_tests} test set under the sanitizers"
   cmake -S "$root" -B "$root/build-asan" -DCMAKE_BUILD_TYPE=Release -DCMAKE_C_COMPILER=clang \
         -DCMAKE_CXX_COMPILER=clang++ -DBHYDRO_FUZZ=ON -DBHYDRO_BUILD_BENCH=OFF -DBHYDRO_BUILD_PYTHON=OFF \
         "-DCMAKE_CXX_FLAGS_RELEASE=-O2 -DNDEBUG" "-DCMAKE_C_FLAGS_RELEASE=-O2 -DNDEBUG" >/dev/null || return 1

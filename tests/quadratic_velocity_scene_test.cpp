@@ -77,8 +77,12 @@ TEST_F(QuadraticVelocitySceneTest, FixedBodyAddsTheFrequencyDomainQuadraticVeloc
   s.periods = 6;
   s.ramp_periods = 5;
   s.settle_periods = 10;
-  const RaoResult incident = runRaoAnalysis(parseScene(fixedHemisphere("incident"), "incident"), s);
+  // "total" first: its automatic database is solved once with the panel velocities and cached
+  // with them, and "incident" (the same hull, mass and settings: the same cache key) reads it
+  // back. The other order solves the 48 x 24 database twice, the second time for the velocities
+  // the first run did not store (a third of this test's time under the sanitizers).
   const RaoResult total = runRaoAnalysis(parseScene(fixedHemisphere("total"), "total"), s);
+  const RaoResult incident = runRaoAnalysis(parseScene(fixedHemisphere("incident"), "incident"), s);
   ASSERT_TRUE(total.bodies[0].forces.count("quadratic_velocity"));
   EXPECT_FALSE(incident.bodies[0].forces.count("quadratic_velocity"));
   // The velocity table was cached beside the database.
