@@ -9,8 +9,8 @@
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
 #            each on their seed corpus fuzz/corpus/NAME/, BHYDRO_JOBS at a time
 # Environment: BHYDRO_STAGES (default "release": "release asan fuzz" becomes the default once a
-# cold run of all three fits the 60 min goal on 2 cores; measured at about 84 min in the fifth
-# session, docs/development.md "Measured, fifth session"),
+# cold run of all three fits the 60 min goal on 2 cores; estimated at about 84 min in the fifth
+# session, about 65 min in the sixth, docs/development.md "Measured, sixth session"),
 # BHYDRO_ASAN_TESTS ("all", the default: the whole suite under the sanitizers; "reduced": the
 # test programs of asan_programs below, which reach the project's own memory handling),
 # BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of the whole suite left to the

@@ -5,48 +5,50 @@
 # test started last leaves the other core idle at the end; with these costs it starts the longest
 # first (once a run has written the cost data, ctest uses its own measurements). The values are
 # the wall seconds of the 40 longest tests of the whole suite under ASan + UBSan at -O2, -j2, on
-# a loaded machine (fifth session, docs/development.md); only the order matters, so the Release
-# build uses them too.
+# a loaded machine (sixth session, docs/development.md "Measured, sixth session": libFuzzer's
+# coverage off the suite, -fvisibility-inlines-hidden); only the order matters, so the Release
+# build uses them too. A renamed test loses its cost (and may start last): refresh the list.
 set(BHYDRO_TEST_COSTS
-  MovingBodyTermsSceneTest.FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions 521
-  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheNearFieldAtTheSameMotions 435
-  CoupledRadiation.TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto 250
-  QuadraticVelocitySceneTest.FixedBodyAddsTheFrequencyDomainQuadraticVelocityMean 220
-  bemNearFieldDrift.GradingTowardsTheBilgeConvergesTheFloatingCylinder 220
-  bemMiddleFieldDrift.SeedCylinderMatchesFarField 186
-  ValidateTest.QuickValidationPassesAndWritesTheReport 165
-  bemFastSolver.DatabaseWithinOneTenthPercent 128
-  SimulationAutoDatabaseTest.FiniteDepthSceneSolvesInThatDepth 108
-  DampingModelsTest.LinearRollDecayHasTheLogarithmicDecrementOfItsDampingRatio 106
-  WaveKernelsTest.CarriedPhasesMatchTheFreshEvaluationOverManySubsteps 96
-  SimulationAutoDatabaseTest.SolvesOnceCachesAndReuses 92
-  MovingBodyTermsSceneTest.FloatingHemisphereDriftIsTheFarFieldAtTheSameMotions 77
-  IkedaRollDampingTest.BargeRollDecayLosesTheEnergyTheEstimatePredicts 75
-  HydroWorldTest.AddedMassLargerThanTheBodyIsStableAndSetsThePeriod 71
-  SimulationCoupledDatabase.TheFileBhydroBemWritesOfTheSceneMovesAsTheSystemCoupledInCpp 65
-  bemFastSolver.AgreesWithDenseSolver 58
-  bemSolverFiniteDepth.BottomMountedCylinderMatchesMacCamyFuchs 57
-  bemMiddleFieldDrift.IndependentOfTheControlSurface 54
-  RaoAnalysisTest.LongWavesAreFollowed 51
-  RaoAnalysisTest.FirstHarmonicsIndependentOfHeightAndSecondQuadratic 50
-  bemSolver.SymmetricSolveEqualsTheFullSolve 47
-  DampingModelsTest.QuadraticRollDecayLosesTheEnergyOfItsDampingPerCycle 46
-  BemMultiBody.ReciprocityErrorFallsWithThePanelSize 42
-  RadiationSceneTest.LightBuoyIsStableAndDecaysAtTheFrequencyDomainNaturalFrequency 40
-  WettedSurfaceTest.HermiteCrossingStartAgreesWithTheSecantStartToTheTolerance 39
-  bemFrequencyParallel.OneFrequencyDatabaseWithMiddleFieldIsTheSameOnOneTwoAndFourThreads 38
-  bemMiddleFieldDrift.YawMomentOfAnAsymmetricBody 36
-  RadiationKernel.TruncationFollowsTheDecay 36
-  bemNearFieldDrift.FixedCylinderLimits 35
-  bemMiddleFieldDrift.FiniteDepthSeedCylinderMatchesFarField 32
-  bemGreenFunctionFiniteDepth.MatchesDirectQuadratureOverTheRange 31
-  BemMultiBody.BodiesNearFieldDriftsSumToTheGroupsFarField 30
-  SecondOrderModelTest.QtfSlowDriftSpectrumMatchesTheFrequencyDomainWithinTenPercent 28
-  SimulationCoupledDatabase.DroppingTheInteractionBlocksChangesTheMotion 27
-  bemNearFieldDrift.CylinderMatchesFarField 25
-  RadiationKernelPanelTest.CoefficientsRebuiltFromTheKernelMatchThePanelSolver 24
-  bemSolver.HemisphereSurgeMatchesHulme 23
-  RaoAnalysisTest.ResultsAreTheSameOnOneTwoAndFourThreads 23
+  MovingBodyTermsSceneTest.FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions 218
+  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheFarFieldAtTheSameMotions 128
+  CoupledRadiation.TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto 91
+  bemNearFieldDrift.GradingTowardsTheBilgeConvergesTheFloatingCylinder 84
+  ValidateTest.QuickValidationPassesAndWritesTheReport 69
+  WaveKernelsTest.CarriedPhasesMatchTheFreshEvaluationOverManySubsteps 68
+  bemMiddleFieldDrift.SeedCylinderMatchesFarField 62
+  QuadraticVelocitySceneTest.FixedBodyAddsTheFrequencyDomainQuadraticVelocityMean 54
+  bemFastSolver.DatabaseWithinOneTenthPercent 50
+  SimulationAutoDatabaseTest.FiniteDepthSceneSolvesInThatDepth 45
+  DampingModelsTest.LinearRollDecayHasTheLogarithmicDecrementOfItsDampingRatio 45
+  IkedaRollDampingTest.BargeRollDecayLosesTheEnergyTheEstimatePredicts 38
+  SimulationCoupledDatabase.TheFileBhydroBemWritesOfTheSceneMovesAsTheSystemCoupledInCpp 36
+  SimulationAutoDatabaseTest.SolvesOnceCachesAndReuses 33
+  MovingBodyTermsSceneTest.FloatingHemisphereDriftIsTheFarFieldAtTheSameMotions 32
+  DampingModelsTest.QuadraticRollDecayLosesTheEnergyOfItsDampingPerCycle 32
+  RaoAnalysisTest.FirstHarmonicsIndependentOfHeightAndSecondQuadratic 31
+  RenderCli.RendersADemoAndASceneFile 29
+  bemSolver.SymmetricSolveEqualsTheFullSolve 28
+  HydroWorldTest.AddedMassLargerThanTheBodyIsStableAndSetsThePeriod 27
+  bemFastSolver.AgreesWithDenseSolver 27
+  bemNearFieldDrift.FixedCylinderLimits 26
+  WettedSurfaceTest.HermiteCrossingStartAgreesWithTheSecantStartToTheTolerance 25
+  bemSolverFiniteDepth.BottomMountedCylinderMatchesMacCamyFuchs 24
+  bemMiddleFieldDrift.IndependentOfTheControlSurface 23
+  SimulationCoupledDatabase.BodiesNamingOneFileMoveAsTheSystemCoupledInCpp 22
+  bemGreenFunctionFiniteDepth.MatchesDirectQuadratureOverTheRange 21
+  bemMiddleFieldDrift.YawMomentOfAnAsymmetricBody 20
+  BemMultiBody.ReciprocityErrorFallsWithThePanelSize 20
+  RadiationSceneTest.LightBuoyIsStableAndDecaysAtTheFrequencyDomainNaturalFrequency 20
+  bemMiddleFieldDrift.FiniteDepthSeedCylinderMatchesFarField 20
+  bemFrequencyParallel.OneFrequencyDatabaseWithMiddleFieldIsTheSameOnOneTwoAndFourThreads 19
+  BemMultiBody.BodiesNearFieldDriftsSumToTheGroupsFarField 19
+  RaoAnalysisTest.LongWavesAreFollowed 18
+  SimulationCoupledDatabase.BodiesAtTheirOwnPositionsReadAFileInWorldCoordinates 17
+  SimulationCoupledDatabase.GroupsTheFileCannotDescribeAreRefused 17
+  SimulationCoupledDatabase.DroppingTheInteractionBlocksChangesTheMotion 15
+  RadiationKernelPanelTest.CoefficientsRebuiltFromTheKernelMatchThePanelSolver 15
+  bemNearFieldDrift.CylinderMatchesFarField 14
+  RadiationKernel.TruncationFollowsTheDecay 13
 )
 list(LENGTH BHYDRO_TEST_COSTS bhydro_cost_entries)
 math(EXPR bhydro_cost_last "${bhydro_cost_entries} - 1")
