@@ -12,11 +12,13 @@ project(BulletHydro VERSION 0.1.0 LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
-# Inline functions (Eigen's, nlohmann/json's, the project's headers') not inlined are emitted
-# hidden in each shared library and program: the libraries call their own instance directly
-# instead of through the PLT to whichever instance the dynamic linker found first, and the
-# dynamic symbol tables (and the link) shrink. No header of the project has a static local in an
-# inline function, the one case where every library would get its own copy.
+# Inline member functions (Eigen's evaluators and products, nlohmann/json's, the project's
+# headers') that a library does not inline are emitted hidden in it: each library calls its own
+# instance directly instead of through the PLT to whichever instance the dynamic linker found
+# first (free inline functions keep default visibility). Under ASan + UBSan the suite runs about
+# twice as fast with it (docs/development.md, "Measured, sixth session"). No header of the
+# project has a static local in an inline function, the one case where each library would get
+# its own copy.
 set(CMAKE_VISIBILITY_INLINES_HIDDEN ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
