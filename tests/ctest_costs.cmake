@@ -8,9 +8,11 @@
 # a loaded machine (sixth session, docs/development.md "Measured, sixth session": libFuzzer's
 # coverage off the suite, -fvisibility-inlines-hidden); only the order matters, so the Release
 # build uses them too. A renamed test loses its cost (and may start last): refresh the list.
+# (Cylinder 1's moving-body test moved to 10 graded rows after this run: about 400 s of CPU
+# under the sanitizers, drift-fig6 branch, so it is given 300 to start first.)
 set(BHYDRO_TEST_COSTS
   MovingBodyTermsSceneTest.FloatingSeedCylinder2DriftIsTheFarFieldAtTheSameMotions 218
-  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheFarFieldAtTheSameMotions 128
+  MovingBodyTermsSceneTest.FloatingSeedCylinder1DriftIsTheFarFieldAtTheSameMotions 300
   CoupledRadiation.TwoBodyPointAbsorberMatchesTheFrequencyDomainWithItsPto 91
   bemNearFieldDrift.GradingTowardsTheBilgeConvergesTheFloatingCylinder 84
   ValidateTest.QuickValidationPassesAndWritesTheReport 69
