@@ -109,6 +109,20 @@ TEST(FuzzRegressionTest, BemioNumericTypeOfGigabytesIsAnErrorBeforeTheRead) {
   }
 }
 
+// fuzz_database_capytaine (sixth session, the lead's run through readCapytaineFromMemory): a
+// NetCDF4 file whose `rotation_center` declares 12.9 billion values; the reader sized a vector of
+// 103 GB from the dimensions before reading it. Now refused from the dimensions, by file and
+// variable.
+TEST(FuzzRegressionTest, CapytaineVariableOfBillionsOfValuesIsAnErrorBeforeTheRead) {
+  const std::string path = test::sourcePath("fuzz/regressions/database_capytaine_value_count_oom.nc");
+  for (const std::string& message : {errorOf([&] { readCapytaineFromMemory(test::readFile(path), path); }),
+                                     errorOf([&] { importCapytaine(path); })}) {
+    EXPECT_TRUE(contains(message, path)) << message;
+    EXPECT_TRUE(contains(message, "variable 'rotation_center'")) << message;
+    EXPECT_TRUE(contains(message, "a database array may hold")) << message;
+  }
+}
+
 // fuzz_database_capytaine: a NetCDF4 file whose DIMENSION_LIST attribute points past its global
 // heap; netCDF-C 4.9.0's nc_open reads it through HDF5, which reads out of bounds (SEGV in
 // H5HG_read under H5DSget_num_scales; a leak instead, depending on the memory layout). The

@@ -4,6 +4,8 @@
 // recompiles most of the project; the namespace is the same.
 #pragma once
 
+#include <cstddef>
+
 namespace bhydro::limits {
 
 // Bodies (structures) of one database: NEMOH's "body <n>" zone titles, AQWA's "S T R U C T U R
@@ -14,5 +16,10 @@ namespace bhydro::limits {
 constexpr int kMaxDatabaseBodies = 100;
 // Rigid-body modes of one database: 6 a body.
 constexpr int kMaxDatabaseModes = 6 * kMaxDatabaseBodies;
+// Values of one array of a database file (a NetCDF variable, an HDF5 dataset), checked against
+// the product of its declared dimensions before it is read: 10^8 doubles are 800 MB, far above
+// the largest real table (1000 frequencies x 60 x 60 added masses of ten bodies are 3.6 x 10^6)
+// and below what a fuzzed header can ask (a NetCDF4 variable of 12.9 x 10^9 values, 103 GB).
+constexpr std::size_t kMaxDatabaseValues = 100000000;
 
 }  // namespace bhydro::limits

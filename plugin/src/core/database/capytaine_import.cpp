@@ -28,6 +28,7 @@
 #include <sstream>
 
 #include "bhydro/database_io.h"
+#include "bhydro/database_limits.h"
 #include "bhydro/error.h"
 #include "bhydro/memory_readers.h"
 #include "h5_util.h"
@@ -110,14 +111,28 @@ class NcFile {
     }
     return out;
   }
+  // The number of values a variable holds, refused before anything is sized from it when it
+  // exceeds limits::kMaxDatabaseValues (a fuzzed NetCDF4 file declared 12.9 billion values for
+  // `rotation_center`, 103 GB) or when the product of its dimensions overflows.
+  std::size_t checkedValueCount(const std::string& name) const {
+    std::size_t count = 1;
+    std::string dims_text;
+    for (auto n : shape(name)) {
+      dims_text += (dims_text.empty() ? "" : " x ") + std::to_string(n);
+      if (n != 0 && count > limits::kMaxDatabaseValues / n) count = limits::kMaxDatabaseValues + 1;
+      else count *= n;
+    }
+    if (count > limits::kMaxDatabaseValues)
+      fail(name, "declares " + dims_text + " values, more than the " + std::to_string(limits::kMaxDatabaseValues) +
+                     " a database array may hold (docs/file-formats.md, Limits)");
+    return count;
+  }
   std::vector<double> doubles(const std::string& name) const {
     const int v = var(name);
     nc_type t;
     nc_inq_vartype(id_, v, &t);
     if (t == NC_CHAR || t == NC_STRING) fail(name, "holds text, expected numbers");
-    std::size_t count = 1;
-    for (auto n : shape(name)) count *= n;
-    std::vector<double> out(count);
+    std::vector<double> out(checkedValueCount(name));
     const int status = nc_get_var_double(id_, v, out.data());
     if (status != NC_NOERR) fail(name, std::string("cannot be read as numbers (") + nc_strerror(status) + ")");
     return out;
@@ -128,6 +143,7 @@ class NcFile {
     nc_type t;
     nc_inq_vartype(id_, v, &t);
     const auto sh = shape(name);
+    checkedValueCount(name);
     std::vector<std::string> out;
     if (t == NC_STRING) {
       if (sh.size() != 1) fail(name, "expected a 1-D string array");
