@@ -8,6 +8,8 @@
 #include <fstream>
 #include <sstream>
 
+#include <gtest/gtest.h>
+
 #include "bhydro/error.h"
 
 namespace bhydro::test {
@@ -26,7 +28,14 @@ std::string sourcePath(const std::string& relative) { return std::string(BHYDRO_
 std::string cliPath() { return BHYDRO_CLI_PATH; }
 
 std::string scratchDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::current_path() / "scratch" / name;
+  // Under the running test's own folder: ctest -j runs tests as separate processes in the same
+  // working directory, and two tests of one program that share a helper (and so a scratch name)
+  // would otherwise remove each other's files (the sixth session's fresh-clone run: the moving-body
+  // cylinder tests, started together by their COST, lost a database).
+  std::filesystem::path dir = std::filesystem::current_path() / "scratch";
+  if (const ::testing::TestInfo* info = ::testing::UnitTest::GetInstance()->current_test_info())
+    dir /= std::string(info->test_suite_name()) + "." + info->name();
+  dir /= name;
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir.string();

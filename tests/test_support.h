@@ -10,7 +10,8 @@ namespace bhydro::test {
 std::string sourcePath(const std::string& relative);
 // Path of the built bhydro program.
 std::string cliPath();
-// A fresh, empty directory under the build tree for one test's files.
+// A fresh, empty directory under the build tree for one test's files: scratch/SUITE.TEST/NAME
+// (inside a running test), so tests run in parallel never share one.
 std::string scratchDir(const std::string& name);
 // Writes text to a file (creating directories) and returns the path.
 std::string writeFile(const std::string& path, const std::string& text);
