@@ -8,16 +8,16 @@
 #            BHYDRO_ASAN_TESTS (LeakSanitizer suppressions: tests/lsan.supp)
 #   fuzz     the fuzz_* harnesses (built in build-asan/ by the asan stage) run BHYDRO_FUZZ_SECONDS
 #            each on their seed corpus fuzz/corpus/NAME/, BHYDRO_JOBS at a time
-# Environment: BHYDRO_STAGES (default "release": "release asan fuzz" becomes the default once a
-# cold run of all three fits the 60 min goal on 2 cores; estimated at about 84 min in the fifth
-# session, about 65 min in the sixth, docs/development.md "Measured, sixth session"),
+# Environment: BHYDRO_STAGES (default "release asan fuzz", CI's run: a cold run of all three took
+# 58 min on 2 idle cores in the sixth session's fresh clone, docs/development.md "Measured, sixth
+# session"; "release" alone is about 19 min),
 # BHYDRO_ASAN_TESTS ("all", the default: the whole suite under the sanitizers; "reduced": the
 # test programs of asan_programs below, which reach the project's own memory handling),
 # BHYDRO_ASAN_EXCLUDE (a ctest -E regular expression: tests of the whole suite left to the
 # release stage, default none), BHYDRO_FUZZ_SECONDS (default 60), BHYDRO_JOBS (default nproc).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-stages="${BHYDRO_STAGES:-release}"
+stages="${BHYDRO_STAGES:-release asan fuzz}"
 fuzz_seconds="${BHYDRO_FUZZ_SECONDS:-60}"
 asan_tests="${BHYDRO_ASAN_TESTS:-all}"
 asan_exclude="${BHYDRO_ASAN_EXCLUDE:-}"
@@ -115,18 +115,24 @@ fuzz_one() {
   # Their harnesses read in-process (memory_readers.h) and libhdf5 has known crashes of its own
   # on malformed files (docs/development.md): they run in libFuzzer's fork mode, which goes on
   # after a crash, and a finding is a sanitizer report whose top frame is ours (below).
-  local timeout=10 extra=()
+  # In fork mode libFuzzer's exit status is a child's (a crash or leak of libhdf5's or netCDF's
+  # own, which it went on after), so there a finding is only a report whose top frame is ours
+  # (own_sanitizer_reports below); full stacks (fast_unwind_on_malloc=0) let tests/lsan.supp
+  # match the libraries' known leaks, whose fast-unwound stacks stop in libnetcdf's frames.
+  local timeout=10 extra=() fork_mode=0 lsan="suppressions=$root/tests/lsan.supp"
   case "$name" in
     fuzz_database_bemio|fuzz_database_capytaine)
-      timeout=30; extra=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1) ;;
+      timeout=30; fork_mode=1; lsan="$lsan:fast_unwind_on_malloc=0"
+      extra=(-fork=1 -ignore_crashes=1 -ignore_ooms=1 -ignore_timeouts=1) ;;
   esac
   printf -- '-- %s: %s s\n' "$name" "$fuzz_seconds" >"$report"
   # New inputs go to the work folder (the first one), never into the repository's corpus; crash
   # inputs to the findings folder (the working directory). One job each (-jobs/-workers unset).
-  if ! (cd "$findings" && LSAN_OPTIONS="suppressions=$root/tests/lsan.supp" "$harness" -max_total_time="$fuzz_seconds" \
+  if ! (cd "$findings" && LSAN_OPTIONS="$lsan" "$harness" -max_total_time="$fuzz_seconds" \
           -timeout="$timeout" -rss_limit_mb=2048 -print_final_stats=1 "${extra[@]}" "${seeds[@]}" 2>"$log"); then
-    status=1
-    tail -n 60 "$log" >>"$report"
+    [ "$fork_mode" = 1 ] || status=1
+    grep -E 'ERROR: |SUMMARY: ' "$log" | head -n 20 >>"$report" || true
+    [ "$fork_mode" = 1 ] || tail -n 60 "$log" >>"$report"
   fi
   if [ -n "$(own_sanitizer_reports "$log")" ]; then
     status=1
