@@ -4,6 +4,8 @@
 // The binary inputs are kept as the fuzzer saved them in fuzz/regressions/.
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <initializer_list>
 #include <string>
 
 #include "bhydro/database_io.h"
@@ -94,6 +96,16 @@ TEST(FuzzRegressionTest, CorruptBemioFileIsAnErrorWithoutLeak) {
   EXPECT_TRUE(contains(errorOf([&] { loadMultiBodyDatabase(path); }), path));
 }
 
+// A regression input read from memory and from its file: both reads end in an Error naming the
+// file and saying each of `words`.
+void expectBothReadsRefuse(const std::string& path, const std::function<void()>& from_memory,
+                           const std::function<void()>& from_file, std::initializer_list<const char*> words) {
+  for (const std::string& message : {errorOf(from_memory), errorOf(from_file)}) {
+    EXPECT_TRUE(contains(message, path)) << message;
+    for (const char* w : words) EXPECT_TRUE(contains(message, w)) << message;
+  }
+}
+
 // fuzz_database_bemio (sixth session, in this process through readBemioFromMemory): a BEMIO file
 // whose /simulation_parameters/rho has a float datatype of 1 929 379 848 bytes an element; for
 // the one value, H5Dread allocated a conversion buffer of that size (libFuzzer's out-of-memory,
@@ -101,12 +113,9 @@ TEST(FuzzRegressionTest, CorruptBemioFileIsAnErrorWithoutLeak) {
 // anything is read, from memory and from the file alike.
 TEST(FuzzRegressionTest, BemioNumericTypeOfGigabytesIsAnErrorBeforeTheRead) {
   const std::string path = test::sourcePath("fuzz/regressions/database_bemio_float_type_size_oom.h5");
-  for (const std::string& message : {errorOf([&] { readBemioFromMemory(test::readFile(path), path); }),
-                                     errorOf([&] { loadDatabaseBemio(path); })}) {
-    EXPECT_TRUE(contains(message, path)) << message;
-    EXPECT_TRUE(contains(message, "/simulation_parameters/rho")) << message;
-    EXPECT_TRUE(contains(message, "numeric type of 1929379848 bytes an element, not 1..16")) << message;
-  }
+  expectBothReadsRefuse(path, [&] { readBemioFromMemory(test::readFile(path), path); },
+                        [&] { loadDatabaseBemio(path); },
+                        {"/simulation_parameters/rho", "numeric type of 1929379848 bytes an element, not 1..16"});
 }
 
 // fuzz_database_capytaine (sixth session, the lead's run through readCapytaineFromMemory): a
@@ -115,12 +124,8 @@ TEST(FuzzRegressionTest, BemioNumericTypeOfGigabytesIsAnErrorBeforeTheRead) {
 // variable.
 TEST(FuzzRegressionTest, CapytaineVariableOfBillionsOfValuesIsAnErrorBeforeTheRead) {
   const std::string path = test::sourcePath("fuzz/regressions/database_capytaine_value_count_oom.nc");
-  for (const std::string& message : {errorOf([&] { readCapytaineFromMemory(test::readFile(path), path); }),
-                                     errorOf([&] { importCapytaine(path); })}) {
-    EXPECT_TRUE(contains(message, path)) << message;
-    EXPECT_TRUE(contains(message, "variable 'rotation_center'")) << message;
-    EXPECT_TRUE(contains(message, "a database array may hold")) << message;
-  }
+  expectBothReadsRefuse(path, [&] { readCapytaineFromMemory(test::readFile(path), path); },
+                        [&] { importCapytaine(path); }, {"variable 'rotation_center'", "a database array may hold"});
 }
 
 // fuzz_database_capytaine: a NetCDF4 file whose DIMENSION_LIST attribute points past its global

@@ -114,10 +114,10 @@ class NcFile {
   // The number of values a variable holds, refused before anything is sized from it when it
   // exceeds limits::kMaxDatabaseValues (a fuzzed NetCDF4 file declared 12.9 billion values for
   // `rotation_center`, 103 GB) or when the product of its dimensions overflows.
-  std::size_t checkedValueCount(const std::string& name) const {
+  std::size_t checkedValueCount(const std::string& name, const std::vector<std::size_t>& dims) const {
     std::size_t count = 1;
     std::string dims_text;
-    for (auto n : shape(name)) {
+    for (auto n : dims) {
       dims_text += (dims_text.empty() ? "" : " x ") + std::to_string(n);
       if (n != 0 && count > limits::kMaxDatabaseValues / n) count = limits::kMaxDatabaseValues + 1;
       else count *= n;
@@ -132,7 +132,7 @@ class NcFile {
     nc_type t;
     nc_inq_vartype(id_, v, &t);
     if (t == NC_CHAR || t == NC_STRING) fail(name, "holds text, expected numbers");
-    std::vector<double> out(checkedValueCount(name));
+    std::vector<double> out(checkedValueCount(name, shape(name)));
     const int status = nc_get_var_double(id_, v, out.data());
     if (status != NC_NOERR) fail(name, std::string("cannot be read as numbers (") + nc_strerror(status) + ")");
     return out;
@@ -143,7 +143,7 @@ class NcFile {
     nc_type t;
     nc_inq_vartype(id_, v, &t);
     const auto sh = shape(name);
-    checkedValueCount(name);
+    checkedValueCount(name, sh);
     std::vector<std::string> out;
     if (t == NC_STRING) {
       if (sh.size() != 1) fail(name, "expected a 1-D string array");
